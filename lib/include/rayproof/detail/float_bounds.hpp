@@ -1,0 +1,82 @@
+// rayproof/detail/float_bounds.hpp — the constants of floating-point error analysis.
+//
+// Notation follows Higham, "Accuracy and Stability of Numerical Algorithms" (2nd ed., §2-3) and
+// pbrt-v4 §6.8: with round-to-nearest, fl(a op b) = (a op b)(1 + δ) + η, |δ| <= u,
+// u = 2^-p (p = 24 for float, 53 for double), and η = 0 except when a product or quotient
+// underflows, where |η| <= 2^(emin - p) (half the smallest subnormal; rayproof uses the
+// smallest subnormal, see underflow_eta). Sums and
+// differences never round on underflow. A product of n such factors (1 + δ_i)^±1 lies in
+// 1 ± γ_n with γ_n = n u / (1 - n u).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+namespace rayproof::detail {
+
+/// Unit roundoff u = 2^-p of T.
+template <class T>
+constexpr T unit_roundoff() noexcept
+{
+    return std::numeric_limits<T>::epsilon() / T(2);
+}
+
+/// γ_n = n u / (1 - n u) (Higham, Lemma 3.1), valid for n u < 1.
+template <class T>
+constexpr T gamma(int n) noexcept
+{
+    return (T(n) * unit_roundoff<T>()) / (T(1) - T(n) * unit_roundoff<T>());
+}
+
+/// Bound on the absolute error one underflowing product or quotient can add. The exact bound
+/// is half the smallest subnormal, which is not representable (it would round to 0), so the
+/// smallest subnormal itself is returned: twice the exact bound, still rigorous. (Regression:
+/// denorm_min()/2 evaluated to 0 and stage 0 of certified proved false misses for double inputs
+/// near 2^-540 — lib/tests test "certified: double inputs whose stage-0 products underflow".)
+template <class T>
+constexpr T underflow_eta() noexcept
+{
+    return std::numeric_limits<T>::denorm_min();
+}
+
+/// Next representable value toward +inf (pbrt-v4's NextFloatUp; leaves +inf and NaN alone).
+template <class T>
+inline T next_up(T x) noexcept
+{
+    return std::nextafter(x, std::numeric_limits<T>::infinity());
+}
+
+/// Next representable value toward -inf.
+template <class T>
+inline T next_down(T x) noexcept
+{
+    return std::nextafter(x, -std::numeric_limits<T>::infinity());
+}
+
+/// Convert a non-negative bound held in W to T, rounding up, so that the result still bounds.
+template <class T, class W>
+inline T round_bound_up(W bound) noexcept
+{
+    T r = static_cast<T>(bound);
+    if (static_cast<W>(r) < bound) r = next_up(r);
+    return r;
+}
+
+/// Round x (held in W) to T and return the rounding error |x - T(x)| exactly when T is
+/// narrower than W (the difference of a value and its nearest neighbour is exact).
+template <class T, class W>
+inline T narrow(W x, W& rounding_error) noexcept
+{
+    const T r = static_cast<T>(x);
+    rounding_error = std::abs(x - static_cast<W>(r));
+    return r;
+}
+
+/// |x| <= largest finite: excludes inf and NaN.
+template <class T>
+inline bool is_finite(T x) noexcept
+{
+    return std::abs(x) <= std::numeric_limits<T>::max();
+}
+
+} // namespace rayproof::detail

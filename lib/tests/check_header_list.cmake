@@ -1,0 +1,43 @@
+# check_header_list.cmake — run with
+#   cmake -DINCLUDE_DIR=<lib/include> -DHEADERS=<comma-separated list> -P check_header_list.cmake
+# Globs INCLUDE_DIR/rayproof/**/*.hpp now (at test time) and fails unless the set of headers on
+# disk equals the explicit list RAYPROOF_HEADERS of lib/CMakeLists.txt (no duplicates either).
+if(NOT DEFINED INCLUDE_DIR OR NOT IS_DIRECTORY "${INCLUDE_DIR}/rayproof")
+  message(FATAL_ERROR "INCLUDE_DIR must name the directory containing rayproof/ (got '${INCLUDE_DIR}')")
+endif()
+if(NOT DEFINED HEADERS OR HEADERS STREQUAL "")
+  message(FATAL_ERROR "HEADERS (comma-separated list) is empty")
+endif()
+
+string(REPLACE "," ";" listed "${HEADERS}")
+set(unique ${listed})
+list(REMOVE_DUPLICATES unique)
+list(LENGTH listed n_listed)
+list(LENGTH unique n_unique)
+set(failed FALSE)
+if(NOT n_listed EQUAL n_unique)
+  message(SEND_ERROR "RAYPROOF_HEADERS lists some header more than once")
+  set(failed TRUE)
+endif()
+
+file(GLOB_RECURSE on_disk RELATIVE "${INCLUDE_DIR}" LIST_DIRECTORIES false "${INCLUDE_DIR}/rayproof/*.hpp")
+
+set(missing ${on_disk})
+list(REMOVE_ITEM missing ${unique})
+set(extra ${unique})
+if(on_disk)
+  list(REMOVE_ITEM extra ${on_disk})
+endif()
+foreach(h IN LISTS missing)
+  message(SEND_ERROR "header on disk but not in RAYPROOF_HEADERS: ${h}")
+  set(failed TRUE)
+endforeach()
+foreach(h IN LISTS extra)
+  message(SEND_ERROR "header in RAYPROOF_HEADERS but not on disk: ${h}")
+  set(failed TRUE)
+endforeach()
+if(failed)
+  message(FATAL_ERROR "RAYPROOF_HEADERS does not match ${INCLUDE_DIR}/rayproof/**/*.hpp")
+endif()
+list(LENGTH on_disk n)
+message(STATUS "RAYPROOF_HEADERS matches the ${n} headers on disk")
