@@ -22,12 +22,15 @@ include(RayproofTargetOptions)
 
 add_subdirectory(lib)
 
-if(RAYPROOF_BUILD_TESTS OR RAYPROOF_BUILD_CONFORMANCE OR RAYPROOF_BUILD_FUZZ)
+if(RAYPROOF_BUILD_TESTS OR RAYPROOF_BUILD_CONFORMANCE OR RAYPROOF_BUILD_FUZZ OR RAYPROOF_BUILD_TOOLS)
   enable_testing()
 endif()
 if(RAYPROOF_BUILD_TESTS)
   add_subdirectory(lib/tests)
   add_subdirectory(examples)
+endif()
+if(RAYPROOF_BUILD_CONFORMANCE OR RAYPROOF_BUILD_FUZZ OR RAYPROOF_BUILD_TOOLS)
+  add_subdirectory(conformance/cases)
 endif()
 if(RAYPROOF_BUILD_CONFORMANCE OR RAYPROOF_BUILD_FUZZ)
   add_subdirectory(conformance) # the oracle serves both; the runner only with CONFORMANCE

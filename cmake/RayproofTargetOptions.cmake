@@ -11,3 +11,14 @@ function(rayproof_target_options target)
     target_link_options(${target} PRIVATE -fsanitize=${RAYPROOF_SANITIZE})
   endif()
 endfunction()
+
+# rayproof_harness_options(<target>): for the measuring side (oracle, runner, fuzz), which must
+# never be wrong about the values it hands to the oracle. GCC 12's SLP vectoriser drops
+# double(float(x)) round trips at -O2 (reproducer in lib/tests/test_regressions.cpp); the library
+# defends itself with RAYPROOF_FP_BARRIER, the harness also turns the pass off. The library's own
+# unit tests keep default flags: they must see what users compile.
+function(rayproof_harness_options target)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -fno-tree-slp-vectorize)
+  endif()
+endfunction()

@@ -15,6 +15,8 @@ set(RAYPROOF_HEADERS
   rayproof/detail/sphere_exact.hpp
   rayproof/detail/sphere_filter.hpp
   rayproof/detail/sphere_query.hpp
+  rayproof/detail/sphere_stage0.hpp
+  rayproof/detail/unit_vector.hpp
   rayproof/hit.hpp
   rayproof/ray.hpp
   rayproof/rayproof.hpp

@@ -15,6 +15,7 @@ add_executable(rayproof_unit_tests
   test_bounding_sphere.cpp
   test_camera.cpp
   test_sphereflake.cpp
+  test_regressions.cpp
 )
 target_link_libraries(rayproof_unit_tests PRIVATE rayproof::rayproof Catch2::Catch2)
 rayproof_target_options(rayproof_unit_tests)

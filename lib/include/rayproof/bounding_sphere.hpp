@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rayproof/detail/sphere_filter.hpp"
+#include "rayproof/detail/sphere_stage0.hpp"
 #include "rayproof/hit.hpp"
 #include "rayproof/sphere/sphere.hpp"
 
@@ -31,16 +32,16 @@ inline bool may_intersect(const Ray<T>& ray, const Sphere<T>& ball) noexcept
     if constexpr (std::is_same_v<T, double>) {
         // Outside the filter's exponent domain the bounds are not proven: answer "maybe".
         constexpr double lo = 0x1p-180, hi = 0x1p180;
-        for (double x : {ray.origin.x, ray.origin.y, ray.origin.z, ray.direction.x, ray.direction.y,
-                         ray.direction.z, ball.center.x, ball.center.y, ball.center.z, ball.radius})
+        const Vec3<double> dp = ball.center - ray.origin;
+        for (double x : {ray.direction.x, ray.direction.y, ray.direction.z, dp.x, dp.y, dp.z, ball.radius})
             if (x != 0.0 && !(std::abs(x) >= lo && std::abs(x) <= hi)) return true;
     }
     // Step 2: no real roots, or the chord [t-, t+] proven to end at or before t_min or to
     // start after t_max.
-    const detail::FilterResult<W> f = detail::sphere_filter(q);
+    const detail::FilterResult<W> f = detail::sphere_chord(q);
     if (f.no_real_roots) return false;
-    if (detail::compare_enclosure(f.hi, q.t_min) < 0) return false;
-    if (detail::compare_enclosure(f.lo, q.t_max) > 0) return false;
+    if (detail::compare_enclosure(f.far, q.t_min) < 0) return false;
+    if (detail::compare_enclosure(f.near, q.t_max) > 0) return false;
     return true;
 }
 

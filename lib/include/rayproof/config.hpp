@@ -25,6 +25,17 @@
 #define RAYPROOF_UNLIKELY(x) (x)
 #endif
 
+// RAYPROOF_FP_BARRIER(x): x is materialised in a register of its own type; the compiler may not
+// reason through it. Used where a value is narrowed (double -> float) and then widened again to
+// measure the rounding: GCC 12.2's SLP vectoriser at -O2 drops such double(float(x)) round trips
+// (reproducer in lib/tests/test_regressions.cpp), which would lose the rounding error from a
+// certified bound.
+#if defined(__GNUC__) || defined(__clang__)
+#define RAYPROOF_FP_BARRIER(x) __asm__("" : "+x"(x))
+#else
+#define RAYPROOF_FP_BARRIER(x) ((void)0)
+#endif
+
 // The error bounds in rayproof assume IEEE 754 binary32/binary64 with round-to-nearest and
 // gradual underflow. Flush-to-zero / denormals-are-zero modes (e.g. -ffast-math, or MXCSR
 // FTZ/DAZ set by a host such as Embree) void the bounds: the certified methods then remain

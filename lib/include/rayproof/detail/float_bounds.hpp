@@ -10,7 +10,12 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
+
+#include "rayproof/config.hpp"
 
 namespace rayproof::detail {
 
@@ -54,11 +59,22 @@ inline T next_down(T x) noexcept
 }
 
 /// Convert a non-negative bound held in W to T, rounding up, so that the result still bounds.
+/// (Bit-level successor for finite positive values: no libm call on the hot path.)
 template <class T, class W>
 inline T round_bound_up(W bound) noexcept
 {
     T r = static_cast<T>(bound);
-    if (static_cast<W>(r) < bound) r = next_up(r);
+    RAYPROOF_FP_BARRIER(r); // keep the narrowing (see config.hpp)
+    if (static_cast<W>(r) < bound && r < std::numeric_limits<T>::max()) {
+        if (r <= T(0)) return std::numeric_limits<T>::denorm_min();
+        using Bits = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+        Bits b;
+        std::memcpy(&b, &r, sizeof(T));
+        ++b;
+        std::memcpy(&r, &b, sizeof(T));
+    } else if (static_cast<W>(r) < bound) {
+        r = std::numeric_limits<T>::infinity();
+    }
     return r;
 }
 
@@ -67,7 +83,8 @@ inline T round_bound_up(W bound) noexcept
 template <class T, class W>
 inline T narrow(W x, W& rounding_error) noexcept
 {
-    const T r = static_cast<T>(x);
+    T r = static_cast<T>(x);
+    RAYPROOF_FP_BARRIER(r); // keep the narrowing (see config.hpp)
     rounding_error = std::abs(x - static_cast<W>(r));
     return r;
 }

@@ -8,7 +8,8 @@
 namespace rayproof::sphere_method {
 
 /// geometric_press — the final variant of Ray Tracing Gems ch. 7 (Haines et al. 2019): the
-/// geometric discriminant disc = a (R^2 - |Δp - (b/a) d|^2) with the Press root selection
+/// geometric discriminant disc = a (R^2 - |Δp - (b/a) d|^2) (with 1/a hoisted, as in `geometric`)
+/// with the Press root selection
 /// q = b + sign(b)·sqrt(disc), roots q/a and c/q, c = |Δp|^2 - R^2.
 ///
 /// Numerics contract: none claimed — measured and charted only. Expected to be the most accurate
@@ -25,14 +26,15 @@ struct GeometricPress {
         const Vec3<T> dp = s.center - ray.origin;
         const Vec3<T>& d = ray.direction;
         const T a = glm::dot(d, d);
+        const T inv_a = T(1) / a; // depends on the ray only: hoisted out of loops over shapes
         const T b = glm::dot(d, dp);
-        const Vec3<T> l = dp - (b / a) * d;
+        const Vec3<T> l = dp - (b * inv_a) * d;
         const T rr = s.radius * s.radius;
         const T disc = a * (rr - glm::dot(l, l));
         if (!(disc >= T(0))) return {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::quiet_NaN()};
         const T c = glm::dot(dp, dp) - rr;
         const T q = b + std::copysign(std::sqrt(disc), b);
-        return {q / a, c / q};
+        return {q * inv_a, c / q};
     }
 };
 

@@ -36,11 +36,11 @@ RAYPROOF_INLINE std::optional<Hit<T>> intersect(const Ray<T>& ray, const Sphere<
     if constexpr (detail::has_own_intersect<Method, T>::value) {
         return Method::intersect(ray, sphere);
     } else {
-        const std::optional<T> t = detail::accept_root(ray, sphere, Method::roots(ray, sphere));
-        if (!t) return std::nullopt;
+        const T t = detail::accept_root(ray, sphere, Method::roots(ray, sphere));
+        if (t != t) return std::nullopt;
         Hit<T> h;
-        h.t = *t;
-        h.normal = detail::sphere_normal(ray, sphere, *t);
+        h.t = t;
+        h.normal = detail::sphere_normal(ray, sphere, t);
         return h;
     }
 }
@@ -53,7 +53,8 @@ RAYPROOF_INLINE bool occluded(const Ray<T>& ray, const Sphere<T>& sphere, Method
     if constexpr (detail::has_own_intersect<Method, T>::value) {
         return Method::occluded(ray, sphere);
     } else {
-        return detail::accept_root(ray, sphere, Method::roots(ray, sphere)).has_value();
+        const T t = detail::accept_root(ray, sphere, Method::roots(ray, sphere));
+        return t == t;
     }
 }
 

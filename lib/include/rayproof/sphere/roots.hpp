@@ -4,10 +4,10 @@
 
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <utility>
 
 #include "rayproof/config.hpp"
+#include "rayproof/detail/unit_vector.hpp"
 #include "rayproof/hit.hpp"
 #include "rayproof/sphere/sphere.hpp"
 
@@ -28,34 +28,37 @@ RAYPROOF_INLINE bool in_interval(T t, T t_min, T t_max) noexcept
     return t > t_min && t <= t_max && std::abs(t) <= std::numeric_limits<T>::max();
 }
 
-/// The smaller root inside (t_min, t_max], else the larger one, else nothing.
+/// The smaller root inside (t_min, t_max], else the larger one, else NaN. (A NaN sentinel, not
+/// std::optional: GCC 12 spills an optional<T> through the stack on every miss.)
 template <class T>
-RAYPROOF_INLINE std::optional<T> first_root_in(RootPair<T> r, T t_min, T t_max) noexcept
+RAYPROOF_INLINE T first_root_in(RootPair<T> r, T t_min, T t_max) noexcept
 {
     T lo = r.first, hi = r.second;
     if (hi < lo) std::swap(lo, hi); // no swap when either is NaN: both are then tested below
     if (in_interval(lo, t_min, t_max)) return lo;
     if (in_interval(hi, t_min, t_max)) return hi;
-    return std::nullopt;
+    return std::numeric_limits<T>::quiet_NaN();
 }
 
-/// Unit outward normal at o + t d of the sphere (c, R), computed as (o + t d - c) / R.
+/// Unit outward normal at the hit: the direction from the centre to the computed point
+/// o + t d, normalised without overflow (unit within a few ULP for any radius, subnormal
+/// included). If the computed point coincides with the centre (a radius below the rounding of
+/// the point), the normal opposing the ray direction is returned.
 template <class T>
 RAYPROOF_INLINE Vec3<T> sphere_normal(const Ray<T>& ray, const Sphere<T>& s, T t) noexcept
 {
-    return (ray.origin + t * ray.direction - s.center) / s.radius;
+    return unit_vector(ray.origin + t * ray.direction - s.center, -unit_vector(ray.direction, Vec3<T>(0, 0, 1)));
 }
 
 /// Shared tail of the floating-point forms: select the root, then validate the inputs. The
 /// validation runs only on the (rare) hit path, so misses cost nothing extra; any invalid input
-/// (see is_valid) turns a would-be hit into a miss.
+/// (see is_valid) turns a would-be hit into a miss. Returns NaN for "no hit".
 template <class T>
-RAYPROOF_INLINE std::optional<T> accept_root(const Ray<T>& ray, const Sphere<T>& s,
-                                             RootPair<T> roots) noexcept
+RAYPROOF_INLINE T accept_root(const Ray<T>& ray, const Sphere<T>& s, RootPair<T> roots) noexcept
 {
-    const std::optional<T> t = first_root_in(roots, ray.t_min, ray.t_max);
-    if (!t) return std::nullopt;
-    if (RAYPROOF_UNLIKELY(!is_valid(ray) || !is_valid(s))) return std::nullopt;
+    const T t = first_root_in(roots, ray.t_min, ray.t_max);
+    if (t != t) return t;
+    if (RAYPROOF_UNLIKELY(!is_valid(ray) || !is_valid(s))) return std::numeric_limits<T>::quiet_NaN();
     return t;
 }
 

@@ -1,0 +1,40 @@
+# conformance/oracle/: the exact ray–sphere oracle (CGAL interval filters + Gmpq, MPFR).
+# Independent of lib/ in its computations; the tests use lib/ only to build inputs.
+
+add_library(rayproof_oracle STATIC
+  sphere_oracle.cpp
+  exact_root.cpp
+  ulp_error.cpp
+  closest.cpp
+  detail/exact_query.cpp
+)
+add_library(rayproof::oracle ALIAS rayproof_oracle)
+target_include_directories(rayproof_oracle PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# CGAL::CGAL (header-only in 5.5) carries the GMP and MPFR include dirs and libraries (checked:
+# libgmp, libmpfr and libgmpxx end up on the link line) and, for GCC, -frounding-math, which the
+# interval filters need; PUBLIC so that every TU including the oracle's CGAL headers is compiled
+# the same way. The oracle calls GMP and MPFR directly too, so both must be configured.
+if(NOT CGAL_USE_GMP OR NOT CGAL_USE_MPFR)
+  message(FATAL_ERROR "rayproof_oracle needs CGAL configured with GMP and MPFR")
+endif()
+target_link_libraries(rayproof_oracle PUBLIC CGAL::CGAL)
+rayproof_target_options(rayproof_oracle)
+rayproof_harness_options(rayproof_oracle)
+
+# The oracle's own tests (closed-form cases). Built with the conformance suite, independently of
+# RAYPROOF_BUILD_TESTS (which governs lib/tests); CTest label "oracle". Timing checks are hidden
+# Catch2 tests: run `rayproof_oracle_tests [.timing]` by hand.
+find_package(Catch2 REQUIRED)
+add_executable(rayproof_oracle_tests
+  tests/main.cpp
+  tests/test_solve.cpp
+  tests/test_roots.cpp
+  tests/test_closest.cpp
+  tests/test_filter.cpp
+  tests/test_timing.cpp
+)
+target_link_libraries(rayproof_oracle_tests PRIVATE rayproof::oracle rayproof::cases Catch2::Catch2)
+rayproof_target_options(rayproof_oracle_tests)
+rayproof_harness_options(rayproof_oracle_tests)
+include(Catch)
+catch_discover_tests(rayproof_oracle_tests PROPERTIES LABELS oracle)

@@ -1,0 +1,66 @@
+// conformance/runner/main.cpp — rayproof-conformance: run the ray–sphere conformance suite,
+// print the table, write JSON/CSV, and fail (exit 1) when a method breaks its declared contract.
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "contracts.hpp"
+#include "output.hpp"
+#include "sphere_conformance.hpp"
+
+int main(int argc, char** argv)
+{
+    using namespace rayproof::conformance;
+    CLI::App app{"rayproof-conformance: every ray-sphere method against the exact CGAL oracle"};
+    Options o;
+    std::string out_dir;
+    std::string levels = "1-5";
+    bool no_check = false, quiet = false;
+    app.add_option("--seed", o.seed, "Seed of every case family")->capture_default_str();
+    app.add_option("--scale", o.scale, "Case-count multiplier (1 = the full report)")->capture_default_str();
+    app.add_option("--flake-width", o.flake_width, "Primary rays per side for the flake family")->capture_default_str();
+    app.add_option("--levels", levels, "Sphereflake levels, e.g. 1-5 or 3")->capture_default_str();
+    app.add_option("--image-size", o.image_size, "Error image resolution (0: none)")->capture_default_str();
+    app.add_option("--image-level", o.image_level, "Sphereflake level of the error image")->capture_default_str();
+    app.add_option("--threads", o.threads, "Worker threads for the oracle passes")->capture_default_str();
+    app.add_option("--min-time", o.min_timing_seconds, "Minimum seconds per timing loop")->capture_default_str();
+    app.add_option("--families", o.families, "Only these families (far_tiny grazing surface random degenerate flake flake_L<n>)")
+        ->delimiter(',');
+    app.add_option("--methods", o.methods, "Only these methods")->delimiter(',');
+    app.add_option("--out", out_dir, "Directory for conformance.json/.csv, contract.json, stability.csv, error images");
+    app.add_flag("--no-check", no_check, "Report only; exit 0 even if a contract is broken");
+    app.add_flag("--quiet", quiet, "No progress on stderr");
+    CLI11_PARSE(app, argc, argv);
+    o.verbose = !quiet;
+    const auto dash = levels.find('-');
+    try {
+        o.flake_levels_lo = std::stoi(levels.substr(0, dash));
+        o.flake_levels_hi = dash == std::string::npos ? o.flake_levels_lo : std::stoi(levels.substr(dash + 1));
+    } catch (const std::exception&) {
+        std::cerr << "error: --levels expects N or N-M, got '" << levels << "'\n";
+        return 2;
+    }
+    try {
+        const Results res = run_sphere_conformance(o);
+        const auto checks = check_sphere_contracts(res);
+        print_table(std::cout, res);
+        std::cout << "\n";
+        print_contracts(std::cout, checks);
+        std::cout << "seed " << o.seed << ", scale " << o.scale << ", " << res.seconds << " s\n";
+        if (!out_dir.empty()) {
+            std::filesystem::create_directories(out_dir);
+            write_json(out_dir + "/conformance.json", res);
+            write_csv(out_dir + "/conformance.csv", res);
+            write_contract_json(out_dir + "/contract.json", res, checks);
+            write_stability_csv(out_dir + "/stability.csv", res);
+            write_error_images(out_dir, res);
+            std::cout << "wrote " << out_dir << "/{conformance.json,conformance.csv,contract.json,stability.csv}\n";
+        }
+        return (no_check || all_passed(checks)) ? 0 : 1;
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
+    }
+}

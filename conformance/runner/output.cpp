@@ -1,0 +1,159 @@
+// conformance/runner/output.cpp
+#include "output.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace rayproof::conformance {
+namespace {
+
+std::ofstream open_out(const std::string& path)
+{
+    std::ofstream f(path);
+    if (!f) throw std::runtime_error("cannot write " + path);
+    f << std::setprecision(17);
+    return f;
+}
+
+std::string fmt(double v, int prec = 3)
+{
+    char buf[64];
+    if (v != 0 && (v >= 1e6 || v < 1e-2)) std::snprintf(buf, sizeof buf, "%.*e", prec - 1, v);
+    else std::snprintf(buf, sizeof buf, "%.*f", prec - 1, v);
+    return buf;
+}
+
+nlohmann::json record_json(const Record& r)
+{
+    return nlohmann::json{{"method", r.method},         {"precision", r.precision},
+                          {"family", r.family},         {"cases", r.cases},
+                          {"false_hits", r.false_hits}, {"false_misses", r.false_misses},
+                          {"wrong_closest", r.wrong_closest}, {"ulp_median", r.ulp_median},
+                          {"ulp_p99", r.ulp_p99},       {"ulp_max", r.ulp_max},
+                          {"ns_per_test", r.ns_per_test}};
+}
+
+} // namespace
+
+void print_table(std::ostream& os, const Results& results)
+{
+    std::map<std::string, std::vector<const Row*>> by_family;
+    std::vector<std::string> order;
+    for (const Row& r : results.rows) {
+        if (!by_family.count(r.record.family)) order.push_back(r.record.family);
+        by_family[r.record.family].push_back(&r);
+    }
+    char line[256];
+    for (const std::string& f : order) {
+        os << "\n== family " << f << " ==\n";
+        std::snprintf(line, sizeof line, "%-16s %-7s %9s %9s %9s %9s %10s %10s %10s %9s\n", "method", "prec",
+                      "cases", "false_hit", "false_mis", "wrong_cl", "ulp_med", "ulp_p99", "ulp_max", "ns/test");
+        os << line;
+        for (const Row* row : by_family[f]) {
+            const Record& r = row->record;
+            std::snprintf(line, sizeof line, "%-16s %-7s %9llu %9llu %9llu %9llu %10s %10s %10s %9s\n",
+                          r.method.c_str(), r.precision.c_str(), (unsigned long long)r.cases,
+                          (unsigned long long)r.false_hits, (unsigned long long)r.false_misses,
+                          (unsigned long long)r.wrong_closest, fmt(r.ulp_median).c_str(),
+                          fmt(r.ulp_p99).c_str(), fmt(r.ulp_max).c_str(), fmt(r.ns_per_test).c_str());
+            os << line;
+        }
+    }
+}
+
+void print_contracts(std::ostream& os, const std::vector<ContractCheck>& checks)
+{
+    std::size_t failed = 0;
+    for (const auto& c : checks)
+        if (!c.passed) {
+            ++failed;
+            os << "CONTRACT BROKEN: " << c.contract << " — " << c.method << " " << c.precision << " "
+               << c.family << ": " << c.detail << "\n";
+        }
+    if (failed == 0) os << "all " << checks.size() << " contract checks passed\n";
+    else os << failed << " of " << checks.size() << " contract checks failed\n";
+}
+
+void write_json(const std::string& path, const Results& results)
+{
+    nlohmann::json arr = nlohmann::json::array();
+    for (const Row& r : results.rows) arr.push_back(record_json(r.record));
+    open_out(path) << arr.dump(2) << "\n";
+}
+
+void write_csv(const std::string& path, const Results& results)
+{
+    auto f = open_out(path);
+    f << "method,precision,family,cases,false_hits,false_misses,wrong_closest,ulp_median,ulp_p99,ulp_max,"
+         "ns_per_test\n";
+    for (const Row& row : results.rows) {
+        const Record& r = row.record;
+        f << r.method << ',' << r.precision << ',' << r.family << ',' << r.cases << ',' << r.false_hits << ','
+          << r.false_misses << ',' << r.wrong_closest << ',' << r.ulp_median << ',' << r.ulp_p99 << ','
+          << r.ulp_max << ',' << r.ns_per_test << '\n';
+    }
+}
+
+void write_contract_json(const std::string& path, const Results& results, const std::vector<ContractCheck>& checks)
+{
+    nlohmann::json j;
+    j["passed"] = all_passed(checks);
+    j["seconds"] = results.seconds;
+    for (const auto& c : checks)
+        j["checks"].push_back({{"contract", c.contract}, {"method", c.method}, {"precision", c.precision},
+                               {"family", c.family}, {"passed", c.passed}, {"detail", c.detail}});
+    for (const Row& row : results.rows) {
+        const Diagnostics& d = row.diag;
+        nlohmann::json r = record_json(row.record);
+        r["hits_compared"] = d.hits_compared;
+        r["nan_hits"] = d.nan_hits;
+        r["invalid_hits"] = d.invalid_hits;
+        r["bound_violations"] = d.bound_violations;
+        r["bounded_hits"] = d.bounded_hits;
+        r["exact_ties"] = d.exact_ties;
+        r["occluded_mismatch"] = d.occluded_mismatch;
+        r["max_bound_ulps"] = d.max_bound_ulps;
+        j["rows"].push_back(r);
+    }
+    open_out(path) << j.dump(2) << "\n";
+}
+
+void write_stability_csv(const std::string& path, const Results& results)
+{
+    auto f = open_out(path);
+    f << "method,precision,log10_ratio_lo,log10_ratio_hi,cases,misclassified,ulp_median,ulp_p99,ulp_max\n";
+    for (const StabilityBin& s : results.stability)
+        f << s.method << ',' << s.precision << ',' << s.log10_ratio_lo << ',' << s.log10_ratio_hi << ','
+          << s.cases << ',' << s.misclassified << ',' << s.ulp_median << ',' << s.ulp_p99 << ',' << s.ulp_max
+          << '\n';
+}
+
+void write_error_images(const std::string& dir, const Results& results)
+{
+    std::map<std::string, std::vector<const ErrorImage*>> by_precision;
+    for (const ErrorImage& img : results.images) by_precision[img.precision].push_back(&img);
+    for (const auto& [prec, imgs] : by_precision) {
+        if (imgs.empty()) continue;
+        auto f = open_out(dir + "/error_image_" + prec + ".csv");
+        const ErrorImage& first = *imgs.front();
+        f << "# sphereflake level " << first.level << ", " << first.width << "x" << first.height
+          << " primary rays; code 0 agree, 1 false hit, 2 false miss, 3 wrong sphere\n";
+        f << "x,y,oracle_hit";
+        for (const ErrorImage* img : imgs) f << ',' << img->method << "_code," << img->method << "_ulp";
+        f << '\n';
+        for (int y = 0; y < first.height; ++y)
+            for (int x = 0; x < first.width; ++x) {
+                const std::size_t i = std::size_t(y) * std::size_t(first.width) + std::size_t(x);
+                f << x << ',' << y << ',' << int(first.oracle_hit[i]);
+                for (const ErrorImage* img : imgs) f << ',' << int(img->code[i]) << ',' << img->ulp[i];
+                f << '\n';
+            }
+    }
+}
+
+} // namespace rayproof::conformance

@@ -1,0 +1,52 @@
+# fuzz/: libFuzzer targets. RAYPROOF_FUZZ_ENGINE selects how they link:
+#   replay     — with fuzz/replay_main.cpp, any compiler: runs the checked-in corpus under CTest;
+#   libfuzzer  — clang's -fsanitize=fuzzer; CTest runs the corpus, then a seeded, time-bounded
+#                fuzzing run (RAYPROOF_FUZZ_SECONDS, RAYPROOF_FUZZ_SEED);
+#   env        — OSS-Fuzz style: link $LIB_FUZZING_ENGINE (CC, CXX, CFLAGS, CXXFLAGS are honoured
+#                by CMake itself).
+set(RAYPROOF_FUZZ_SECONDS 60 CACHE STRING "Seconds of fuzzing per target in the CTest run")
+set(RAYPROOF_FUZZ_SEED 20261214 CACHE STRING "libFuzzer -seed for the CTest run")
+
+function(rayproof_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS;CORPUS" ${ARGN})
+  # Only existing corpus directories (an empty regression directory is not in git).
+  set(dirs)
+  foreach(d IN LISTS F_CORPUS)
+    if(IS_DIRECTORY "${d}")
+      list(APPEND dirs "${d}")
+    endif()
+  endforeach()
+  set(F_CORPUS ${dirs})
+  add_executable(${name} ${F_SOURCES})
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  rayproof_target_options(${name})
+  rayproof_harness_options(${name})
+  if(RAYPROOF_FUZZ_ENGINE STREQUAL "libfuzzer")
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "RAYPROOF_FUZZ_ENGINE=libfuzzer needs clang")
+    endif()
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    set(work "${CMAKE_CURRENT_BINARY_DIR}/${name}-work")
+    add_test(NAME fuzz.${name}.corpus COMMAND ${name} -runs=0 ${F_CORPUS})
+    # A fresh work corpus each run, so that the seed alone determines the run.
+    add_test(NAME fuzz.${name}.run
+      COMMAND ${CMAKE_COMMAND} "-DFUZZER=$<TARGET_FILE:${name}>" "-DWORK=${work}" "-DSEED=${RAYPROOF_FUZZ_SEED}"
+              "-DSECONDS=${RAYPROOF_FUZZ_SECONDS}" "-DCORPUS=${F_CORPUS}" "-DARTIFACTS=${CMAKE_CURRENT_BINARY_DIR}/"
+              -P "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake")
+    set_tests_properties(fuzz.${name}.run PROPERTIES LABELS "fuzz;fuzz-run" TIMEOUT 900)
+  elseif(RAYPROOF_FUZZ_ENGINE STREQUAL "env")
+    separate_arguments(engine UNIX_COMMAND "$ENV{LIB_FUZZING_ENGINE}")
+    target_link_options(${name} PRIVATE ${engine})
+    add_test(NAME fuzz.${name}.corpus COMMAND ${name} -runs=0 ${F_CORPUS})
+  else()
+    target_sources(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp")
+    add_test(NAME fuzz.${name}.corpus COMMAND ${name} ${F_CORPUS})
+  endif()
+  set_tests_properties(fuzz.${name}.corpus PROPERTIES LABELS "fuzz" TIMEOUT 600)
+endfunction()
+
+rayproof_add_fuzzer(fuzz_sphere
+    SOURCES sphere_fuzz.cpp
+    LIBS rayproof::rayproof rayproof::oracle
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/sphere" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/sphere")

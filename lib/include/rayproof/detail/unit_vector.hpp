@@ -1,0 +1,26 @@
+// rayproof/detail/unit_vector.hpp — normalisation that cannot overflow, underflow or divide by 0.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "rayproof/config.hpp"
+#include "rayproof/vec.hpp"
+
+namespace rayproof::detail {
+
+/// v / |v|, computed as (v / max|v_i|) / |v / max|v_i||, so that no intermediate over- or
+/// underflows for any finite v, subnormal included (regression: scaling by 1/max|v_i| overflowed
+/// for max|v_i| = 2^-141 in float — test "normal of a hit on a subnormal-radius sphere") (the classic scaled 2-norm, e.g. LAPACK's dnrm2). The result is
+/// unit within a few ULP. If v is zero or not finite, returns `fallback` (assumed unit).
+template <class T>
+RAYPROOF_INLINE Vec3<T> unit_vector(const Vec3<T>& v, const Vec3<T>& fallback) noexcept
+{
+    const T m = std::max(std::max(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
+    if (RAYPROOF_UNLIKELY(!(m > T(0) && m <= std::numeric_limits<T>::max()))) return fallback;
+    const Vec3<T> w = v / m; // components in [-1, 1], one of them ±1 (1/m could overflow)
+    return w * (T(1) / std::sqrt(glm::dot(w, w)));
+}
+
+} // namespace rayproof::detail

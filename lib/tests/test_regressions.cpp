@@ -1,0 +1,94 @@
+// lib/tests/test_regressions.cpp — every bug found so far, as a named test with literal inputs.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include <rayproof/detail/float_bounds.hpp>
+#include <rayproof/rayproof.hpp>
+
+#include "test_support.hpp"
+
+using namespace rayproof;
+
+// Bug 1: underflow_eta<double>() was denorm_min()/2, which rounds to 0, so stage 0 of certified
+// "proved" misses whose discriminant error came from underflowing products (and may_intersect,
+// which shares stage 0, rejected real hits). Found by the unit tests (random cases scaled by 2^k).
+TEST_CASE("regression: certified double false miss when stage-0 products underflow", "[regression]")
+{
+    REQUIRE(detail::underflow_eta<double>() > 0.0);
+    REQUIRE(detail::underflow_eta<float>() > 0.0f);
+    const double p = 0x1p-539;
+    const Sphere<double> s{{3 * p, -2 * p, 7 * p}, p};
+    const Ray<double> r{{3 * p, -2 * p, 2 * p}, {0, 0, 32}};
+    const auto h = intersect(r, s, sphere_method::certified);
+    REQUIRE(h.has_value());
+    CHECK(std::abs(h->t - 0x1p-542) <= h->t_error); // exact root (7p - R - 2p)/32 = 4p/32
+    CHECK(occluded(r, s, sphere_method::certified));
+    CHECK(may_intersect(r, s));
+}
+
+// Bug 2: the plain methods' normal (p - c)·(1/R) was inf/NaN for a sphere of subnormal radius
+// (1/R overflows), and the first fix — scaling by 1/max|p - c| — overflowed too (max = 2^-141).
+// Found by the conformance suite (family "degenerate", contract "no non-finite hit").
+TEMPLATE_TEST_CASE("regression: normal of a hit on a subnormal-radius sphere", "[regression]", float, double)
+{
+    using T = TestType;
+    const Sphere<T> s{{T(0), T(0), T(0)}, std::ldexp(T(1), -140)};
+    const Ray<T> r{{std::ldexp(T(1), -142), -std::ldexp(T(1), -141), T(-5) * std::ldexp(T(1), -140)}, {0, 0, 1}};
+    rayproof_test::for_each_method([&](auto m) {
+        const auto h = intersect(r, s, m);
+        if (!h) return; // only the normal of a reported hit is checked
+        INFO(decltype(m)::name);
+        CHECK(std::isfinite(h->normal.x));
+        CHECK(std::isfinite(h->normal.y));
+        CHECK(std::isfinite(h->normal.z));
+        CHECK(std::abs(glm::dot(h->normal, h->normal) - T(1)) <= T(8) * std::numeric_limits<T>::epsilon());
+    });
+}
+
+namespace {
+// The shape GCC 12.2's SLP vectoriser miscompiles at -O2: adjacent double(float(x)) round trips
+// become plain double code (the narrowing is dropped).
+struct V3 {
+    double x, y, z;
+};
+inline float keep(float f)
+{
+    RAYPROOF_FP_BARRIER(f); // without it GCC 12.2 -O2 passes v.x and v.y below unrounded
+    return f;
+}
+RAYPROOF_NOINLINE void copy_out(const double* e, double* out)
+{
+    for (int i = 0; i < 3; ++i) out[i] = e[i];
+}
+RAYPROOF_NOINLINE void narrow_three(V3 a, V3 b, double* out)
+{
+    const V3 v{a.x * b.x, a.y * b.y, a.z * b.z};
+    const double e[3] = {double(keep(float(v.x))), double(keep(float(v.y))), double(keep(float(v.z)))};
+    copy_out(e, out);
+}
+} // namespace
+
+// Bug 3 (compiler): GCC 12.2 -O2 dropped double(float(x)) round trips in vectorised code, which
+// would lose the float rounding from certified's t_error. detail::narrow and round_bound_up now
+// pass the narrowed value through RAYPROOF_FP_BARRIER. Found by the oracle's tests.
+TEST_CASE("regression: narrowing is not optimised away (GCC 12 SLP)", "[regression]")
+{
+    double n[3];
+    volatile double three = 3; // runtime values: constant folding would hide the miscompile
+    const V3 a{0.1, 0.2, 0.3}, b{three, three, three};
+    narrow_three(a, b, n);
+    const double x[3] = {0.1 * three, 0.2 * three, 0.3 * three};
+    for (int i = 0; i < 3; ++i) {
+        volatile float f = static_cast<float>(x[i]);
+        CHECK(n[i] == double(f)); // the value really was narrowed
+    }
+    // The library's own narrowing goes through the same barrier.
+    double err = 0;
+    const float t = detail::narrow<float>(x[0], err);
+    CHECK(err == std::abs(x[0] - double(t)));
+    CHECK(err != 0.0); // 0.30000000000000004 is not a float
+    const float up = detail::round_bound_up<float>(0x1.0000001p0);
+    CHECK(double(up) >= 0x1.0000001p0);
+}

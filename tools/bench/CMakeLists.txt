@@ -1,0 +1,16 @@
+# tools/bench/: Google Benchmark timings of the ray–sphere methods (rayproof-bench-sphere).
+# Speed is measured and reported, never tested: the CTest entry below is a smoke run only.
+find_package(benchmark 1.6 CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+
+add_executable(rayproof-bench-sphere sphere_bench.cpp)
+target_link_libraries(rayproof-bench-sphere PRIVATE
+  rayproof::rayproof rayproof::cases benchmark::benchmark nlohmann_json::nlohmann_json)
+rayproof_target_options(rayproof-bench-sphere)
+
+# Smoke test: tiny sizes, one short repetition; checks that every benchmark runs and the ratio
+# table and JSON are produced. It never looks at the timings.
+add_test(NAME rayproof-bench-sphere-smoke
+  COMMAND rayproof-bench-sphere --quick --benchmark_min_time=0.01 --benchmark_repetitions=1
+          --json "${CMAKE_CURRENT_BINARY_DIR}/bench-smoke.json")
+set_tests_properties(rayproof-bench-sphere-smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
