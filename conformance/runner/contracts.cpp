@@ -39,6 +39,7 @@ std::vector<ContractCheck> check_sphere_contracts(const Results& results)
             add(out, r, "exact closest sphere", r.wrong_closest == 0, count("wrong closest", r.wrong_closest));
             add(out, r, "t within t_error", d.bound_violations == 0 && d.bounded_hits == d.hits_compared,
                 count("violations", d.bound_violations) + ", " + count("hits without bound", d.hits_compared - d.bounded_hits));
+            add(out, r, "t_error <= 2^-45 |t| + 1 ULP", d.loose_bounds == 0, count("looser bounds", d.loose_bounds));
         }
         if (r.method == "naive" && r.precision == "float" && r.family == "far_tiny") {
             have_naive_float_far = true;

@@ -117,6 +117,7 @@ void write_contract_json(const std::string& path, const Results& results, const 
         r["bounded_hits"] = d.bounded_hits;
         r["exact_ties"] = d.exact_ties;
         r["occluded_mismatch"] = d.occluded_mismatch;
+        r["loose_bounds"] = d.loose_bounds;
         r["max_bound_ulps"] = d.max_bound_ulps;
         j["rows"].push_back(r);
     }

@@ -85,6 +85,13 @@ double ulp_of(T x)
     return double(std::nextafter(a, std::numeric_limits<T>::infinity())) - double(a);
 }
 
+/// Whether a reported bound is looser than certified's accuracy claim, 2^-45·|t| + 1 ULP of T.
+template <class T>
+bool loose_bound(const Hit<T>& h)
+{
+    return !(double(h.t_error) <= 0x1p-45 * std::abs(double(h.t)) + ulp_of(h.t));
+}
+
 /// Per-case verdict of one method, kept for the stability bins.
 struct CaseOutcome {
     std::uint8_t status = 0; // 0 agree, 1 false hit, 2 false miss
@@ -120,6 +127,7 @@ CaseOutcome judge(const std::optional<Hit<T>>& h, const ro::SphereAnswer& ans, R
         if (std::abs(h->t_error) <= std::numeric_limits<T>::max()) {
             ++d.bounded_hits;
             if (!ro::within(ans.root, double(h->t), double(h->t_error))) ++d.bound_violations;
+            if (loose_bound(*h)) ++d.loose_bounds;
             d.max_bound_ulps = std::max(d.max_bound_ulps, double(h->t_error) / ulp_of(h->t));
         }
     } else if (expected) {
@@ -337,6 +345,7 @@ void run_flake(int level, int width, const Options& o, Results& res, bool image)
                         if (std::abs(h.t_error) <= std::numeric_limits<T>::max()) {
                             ++row.diag.bounded_hits;
                             if (!ro::within(t.root, double(h.t), double(h.t_error))) ++row.diag.bound_violations;
+                            if (loose_bound(h)) ++row.diag.loose_bounds;
                             row.diag.max_bound_ulps =
                                 std::max(row.diag.max_bound_ulps, double(h.t_error) / ulp_of(h.t));
                         }

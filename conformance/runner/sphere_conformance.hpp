@@ -25,6 +25,7 @@ struct Diagnostics {
     std::uint64_t bounded_hits = 0;     // hits that carried a finite t_error
     std::uint64_t exact_ties = 0;       // family a: method chose another sphere with an exactly equal root
     std::uint64_t occluded_mismatch = 0; // occluded() disagreed with intersect().has_value()
+    std::uint64_t loose_bounds = 0;      // t_error > 2^-45·|t| + 1 ULP of T (certified's accuracy claim)
     double max_bound_ulps = 0;          // largest t_error, in ULPs of the exact root
 };
 

@@ -47,6 +47,7 @@ inline void merge(Row& a, const Row& b)
     d.bounded_hits += e.bounded_hits;
     d.exact_ties += e.exact_ties;
     d.occluded_mismatch += e.occluded_mismatch;
+    d.loose_bounds += e.loose_bounds;
     d.max_bound_ulps = std::max(d.max_bound_ulps, e.max_bound_ulps);
 }
 

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -75,6 +76,30 @@ public:
         r.neg_ = a.neg_ != b.neg_;
         r.normalize();
         return r;
+    }
+
+    /// Nearest-ish value in W with a bound: returns v and sets abs_err so that
+    /// |v - value| <= abs_err. From the top three limbs: two roundings (relative u each) plus the
+    /// truncated tail (below 2^-64 relative), so abs_err = 3u|v| — plus the smallest subnormal of W
+    /// when v is below the normal range; +inf on overflow.
+    template <class W>
+    W to(W& abs_err) const
+    {
+        abs_err = W(0);
+        if (mag_.empty()) return W(0);
+        const std::size_t n = mag_.size();
+        W m = 0;
+        for (std::size_t k = 0; k < 3 && k < n; ++k) m = m * W(4294967296.0) + W(mag_[n - 1 - k]);
+        const int shift = 32 * (exp_ + static_cast<int>(n > 3 ? n - 3 : 0));
+        const W v = std::ldexp(m, shift);
+        const W mag = std::abs(v);
+        if (!(mag <= std::numeric_limits<W>::max())) {
+            abs_err = std::numeric_limits<W>::infinity();
+        } else {
+            abs_err = W(3) * (std::numeric_limits<W>::epsilon() / W(2)) * mag;
+            if (mag < std::numeric_limits<W>::min()) abs_err += std::numeric_limits<W>::denorm_min();
+        }
+        return neg_ ? -v : v;
     }
 
     /// Approximate value (for diagnostics only; may overflow to inf).

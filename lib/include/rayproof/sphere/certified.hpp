@@ -36,9 +36,11 @@ namespace rayproof::sphere_method {
 ///   given float/double values has a root in (t_min, t_max] (t_max = +inf meaning the largest
 ///   finite T); tangent rays touching inside the interval are hits; the reported root is the
 ///   exact first one (near or far). occluded() is therefore exact too.
-/// - Hit::t_error provably bounds |t - t_exact|. Away from tangency t is within a few ULP of W
-///   before rounding to T (float: within 0.5 ULP + 2^-29 relative); near tangency the bound grows
-///   like sqrt(u)·R/|d| because the root itself is ill-conditioned there.
+/// - Hit::t_error provably bounds |t - t_exact|, and t_error <= 2^-45·|t| (+ the rounding to T):
+///   hits whose filter bound is looser — tangent rays, roots near 0 such as origins on the
+///   surface — are refined from the exact coefficients (about 8u|t|). So float results are the
+///   exact root rounded (within 0.5 ULP + 2^-45 relative); double results are within 2^-45
+///   relative, i.e. 128 ULP (measured maximum ~40 ULP, p99 ~4 ULP: docs/benchmarks.md).
 /// - Inputs: NaN anywhere, infinite origin/direction/centre/radius, zero direction,
 ///   radius <= 0, t_min >= t_max: miss. Never a NaN or infinite t.
 /// Cost: stage 0 costs what `naive` costs; stages 1-2 run only for rays within rounding
@@ -83,6 +85,16 @@ private:
             static_cast<double>(s.radius), k);
     }
 
+    /// Relative error bound above which a filter-decided hit is refined exactly. 2^-45 (128 ULP of
+    /// double) is a measured trade-off: the filter's bounds are ~50 u even when its root is
+    /// accurate, so 2^-48 sends most hits to the exact stage (~1 µs each), while 2^-45 costs +20 %
+    /// on far tiny spheres (docs/benchmarks.md). Far below a float ULP.
+    template <class W>
+    static constexpr W refine_threshold() noexcept
+    {
+        return W(0x1p-45);
+    }
+
     // Stage 1 in working precision W, stage 2 if needed, then the Hit. Arguments by value: the
     // caller's ray does not escape, so a loop over spheres keeps it in registers.
     template <class T, class W>
@@ -99,13 +111,19 @@ private:
             f = detail::sphere_filter(q);
         SphereOutcome o = f.outcome;
         detail::Enclosure<W> root = f.root;
-        if (o == SphereOutcome::undecided) {
+        // A hit whose root the filter bounds loosely (near tangency, roots near 0 such as origins
+        // on the surface) is refined from the exact coefficients, as are undecided queries.
+        const bool hit = o == SphereOutcome::hit_near || o == SphereOutcome::hit_far;
+        const bool loose = hit && want_hit && !(root.err <= refine_threshold<W>() * std::abs(root.t));
+        if (o == SphereOutcome::undecided || loose) {
+            detail::ExactSphereTerms x;
             try {
-                o = detail::sphere_exact_outcome(detail::make_query<double>(ray, s));
+                o = detail::sphere_exact_outcome(detail::make_query<double>(ray, s), &x);
+                if (o == SphereOutcome::hit_near || o == SphereOutcome::hit_far)
+                    root = detail::exact_root_enclosure<W>(x, o == SphereOutcome::hit_far);
             } catch (...) { // std::bad_alloc in ExactFloat: no answer can be proven
                 o = SphereOutcome::miss;
             }
-            root = o == SphereOutcome::hit_near ? f.near : f.far;
         }
         if (out) *out = o;
         if (o == SphereOutcome::miss) return std::nullopt;
