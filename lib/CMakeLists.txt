@@ -15,6 +15,7 @@ set(RAYPROOF_HEADERS
   rayproof/detail/sphere_exact.hpp
   rayproof/detail/sphere_filter.hpp
   rayproof/detail/sphere_query.hpp
+  rayproof/detail/small_limbs.hpp
   rayproof/detail/sphere_stage0.hpp
   rayproof/detail/unit_vector.hpp
   rayproof/hit.hpp

@@ -7,7 +7,8 @@
 // behind a floating-point filter, as in Shewchuk, "Adaptive Precision Floating-Point Arithmetic
 // and Fast Robust Geometric Predicates", DCG 1997), written as a plain big-number type instead
 // of floating-point expansions so that no exponent range restriction applies. It is slow
-// (hundreds of ns per operation) and is reached only when the filter cannot decide.
+// (tens of ns per operation; no allocation below 512-bit magnitudes) and is reached only when
+// the filter cannot decide.
 #pragma once
 
 #include <algorithm>
@@ -15,7 +16,8 @@
 #include <cstdint>
 #include <limits>
 #include <utility>
-#include <vector>
+
+#include "rayproof/detail/small_limbs.hpp"
 
 namespace rayproof::detail {
 
@@ -32,15 +34,16 @@ public:
         auto m = static_cast<std::uint64_t>(std::ldexp(frac, 53));
         be -= 53;
         // Split be = 32q + r with 0 <= r < 32, so |x| = (m << r)·2^(32q).
-        int q = be >= 0 ? be / 32 : -((-be + 31) / 32);
+        const int q = be >= 0 ? be / 32 : -((-be + 31) / 32);
         const int r = be - 32 * q;
         neg_ = x < 0;
         exp_ = q;
         // m < 2^53, shifted by r < 32: fits in 85 bits -> three limbs.
         const std::uint64_t lo = m << r;
         const std::uint64_t hi = r == 0 ? 0 : (m >> (64 - r));
-        mag_ = {static_cast<std::uint32_t>(lo), static_cast<std::uint32_t>(lo >> 32),
-                static_cast<std::uint32_t>(hi)};
+        const std::uint32_t limbs[3] = {static_cast<std::uint32_t>(lo), static_cast<std::uint32_t>(lo >> 32),
+                                        static_cast<std::uint32_t>(hi)};
+        mag_.assign(limbs, 3);
         normalize();
     }
 
@@ -61,16 +64,20 @@ public:
     {
         ExactFloat r;
         if (a.mag_.empty() || b.mag_.empty()) return r;
-        r.mag_.assign(a.mag_.size() + b.mag_.size(), 0);
-        for (std::size_t i = 0; i < a.mag_.size(); ++i) {
+        const std::size_t na = a.mag_.size(), nb = b.mag_.size();
+        r.mag_.assign_zero(na + nb);
+        std::uint32_t* out = r.mag_.data();
+        const std::uint32_t* pa = a.mag_.data();
+        const std::uint32_t* pb = b.mag_.data();
+        for (std::size_t i = 0; i < na; ++i) {
             std::uint64_t carry = 0;
-            const std::uint64_t ai = a.mag_[i];
-            for (std::size_t j = 0; j < b.mag_.size(); ++j) {
-                const std::uint64_t cur = ai * b.mag_[j] + r.mag_[i + j] + carry;
-                r.mag_[i + j] = static_cast<std::uint32_t>(cur);
+            const std::uint64_t ai = pa[i];
+            for (std::size_t j = 0; j < nb; ++j) {
+                const std::uint64_t cur = ai * pb[j] + out[i + j] + carry;
+                out[i + j] = static_cast<std::uint32_t>(cur);
                 carry = cur >> 32;
             }
-            r.mag_[i + b.mag_.size()] = static_cast<std::uint32_t>(carry);
+            out[i + nb] = static_cast<std::uint32_t>(carry);
         }
         r.exp_ = a.exp_ + b.exp_;
         r.neg_ = a.neg_ != b.neg_;
@@ -105,15 +112,13 @@ public:
     /// Approximate value (for diagnostics only; may overflow to inf).
     double approx() const
     {
-        double v = 0;
-        for (std::size_t i = mag_.size(); i-- > 0;) v = v * 4294967296.0 + mag_[i];
-        v = std::ldexp(v, 32 * exp_);
-        return neg_ ? -v : v;
+        double err = 0;
+        return to<double>(err);
     }
 
 private:
-    std::vector<std::uint32_t> mag_; // little-endian limbs; empty means zero
-    int exp_ = 0;                    // value = ±mag·2^(32·exp_)
+    SmallLimbs mag_; // little-endian limbs; empty means zero; no zero limb at either end
+    int exp_ = 0;    // value = ±mag·2^(32·exp_)
     bool neg_ = false;
 
     void normalize()
@@ -122,7 +127,7 @@ private:
         std::size_t low = 0;
         while (low < mag_.size() && mag_[low] == 0) ++low;
         if (low > 0) {
-            mag_.erase(mag_.begin(), mag_.begin() + static_cast<std::ptrdiff_t>(low));
+            mag_.drop_front(low);
             exp_ += static_cast<int>(low);
         }
         if (mag_.empty()) {
@@ -131,23 +136,10 @@ private:
         }
     }
 
-    // Magnitude of x shifted left by `limbs` whole limbs.
-    static std::vector<std::uint32_t> shifted(const ExactFloat& x, int limbs)
+    // Limb i of x's magnitude aligned to exponent e (x.exp_ >= e): zero below the shift.
+    static std::uint32_t limb(const ExactFloat& x, std::size_t shift, std::size_t i) noexcept
     {
-        std::vector<std::uint32_t> m(static_cast<std::size_t>(limbs), 0);
-        m.insert(m.end(), x.mag_.begin(), x.mag_.end());
-        return m;
-    }
-
-    static int compare_mag(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b)
-    {
-        std::size_t na = a.size(), nb = b.size();
-        while (na > 0 && a[na - 1] == 0) --na;
-        while (nb > 0 && b[nb - 1] == 0) --nb;
-        if (na != nb) return na < nb ? -1 : 1;
-        for (std::size_t i = na; i-- > 0;)
-            if (a[i] != b[i]) return a[i] < b[i] ? -1 : 1;
-        return 0;
+        return (i < shift || i - shift >= x.mag_.size()) ? 0u : x.mag_[i - shift];
     }
 
     static ExactFloat add(const ExactFloat& a, const ExactFloat& b, bool negate_b)
@@ -156,36 +148,42 @@ private:
         if (a.mag_.empty()) return negate_b ? -b : b;
         const bool bneg = b.neg_ != negate_b;
         const int e = std::min(a.exp_, b.exp_);
-        std::vector<std::uint32_t> ma = shifted(a, a.exp_ - e);
-        std::vector<std::uint32_t> mb = shifted(b, b.exp_ - e);
+        const auto sa = static_cast<std::size_t>(a.exp_ - e), sb = static_cast<std::size_t>(b.exp_ - e);
+        const std::size_t n = std::max(a.mag_.size() + sa, b.mag_.size() + sb);
         ExactFloat r;
         r.exp_ = e;
         if (a.neg_ == bneg) {
             // Same signs: add magnitudes.
-            if (ma.size() < mb.size()) std::swap(ma, mb);
-            r.mag_.assign(ma.size() + 1, 0);
+            r.mag_.assign_zero(n + 1);
+            std::uint32_t* out = r.mag_.data();
             std::uint64_t carry = 0;
-            for (std::size_t i = 0; i < ma.size(); ++i) {
-                const std::uint64_t cur = std::uint64_t(ma[i]) + (i < mb.size() ? mb[i] : 0u) + carry;
-                r.mag_[i] = static_cast<std::uint32_t>(cur);
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::uint64_t cur = std::uint64_t(limb(a, sa, i)) + limb(b, sb, i) + carry;
+                out[i] = static_cast<std::uint32_t>(cur);
                 carry = cur >> 32;
             }
-            r.mag_[ma.size()] = static_cast<std::uint32_t>(carry);
+            out[n] = static_cast<std::uint32_t>(carry);
             r.neg_ = a.neg_;
         } else {
             // Opposite signs: subtract the smaller magnitude from the larger.
-            const int c = compare_mag(ma, mb);
+            int c = 0;
+            for (std::size_t i = n; i-- > 0 && c == 0;) {
+                const std::uint32_t x = limb(a, sa, i), y = limb(b, sb, i);
+                if (x != y) c = x < y ? -1 : 1;
+            }
             if (c == 0) return ExactFloat{};
             const bool a_larger = c > 0;
-            const auto& big = a_larger ? ma : mb;
-            const auto& small = a_larger ? mb : ma;
-            r.mag_.assign(big.size(), 0);
+            const ExactFloat& big = a_larger ? a : b;
+            const ExactFloat& small = a_larger ? b : a;
+            const std::size_t s_big = a_larger ? sa : sb, s_small = a_larger ? sb : sa;
+            r.mag_.assign_zero(n);
+            std::uint32_t* out = r.mag_.data();
             std::int64_t borrow = 0;
-            for (std::size_t i = 0; i < big.size(); ++i) {
-                std::int64_t cur = std::int64_t(big[i]) - (i < small.size() ? std::int64_t(small[i]) : 0) - borrow;
+            for (std::size_t i = 0; i < n; ++i) {
+                std::int64_t cur = std::int64_t(limb(big, s_big, i)) - std::int64_t(limb(small, s_small, i)) - borrow;
                 borrow = cur < 0 ? 1 : 0;
                 if (cur < 0) cur += std::int64_t(1) << 32;
-                r.mag_[i] = static_cast<std::uint32_t>(cur);
+                out[i] = static_cast<std::uint32_t>(cur);
             }
             r.neg_ = a_larger ? a.neg_ : bneg;
         }
