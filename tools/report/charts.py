@@ -23,6 +23,8 @@ from matplotlib.patches import Patch  # noqa: E402
 METHODS = ["naive", "geometric", "press", "geometric_press", "certified"]
 COLORS = {"naive": "#d62728", "geometric": "#1f77b4", "press": "#ff7f0e",
           "geometric_press": "#2ca02c", "certified": "#000000"}
+# press and geometric_press often coincide with naive and geometric: dashed, so both stay visible
+STYLES = {"naive": "-", "geometric": "-", "press": "--", "geometric_press": "--", "certified": "-"}
 MARKERS = {"float": "o", "double": "s"}
 FIELDS = ["method", "precision", "family", "cases", "false_hits", "false_misses",
           "wrong_closest", "ulp_median", "ulp_p99", "ulp_max", "ns_per_test"]
@@ -57,8 +59,9 @@ def speed_vs_accuracy(d, records):
                 continue
             ns = timing[0]["ns_per_test"]
             graded = [r for r in rows if r["family"] != "degenerate"]
-            p99 = max(r["ulp_p99"] for r in graded)
-            umax = max(r["ulp_max"] for r in graded)
+            flake = [r for r in rows if r["family"].startswith("flake_L")] or graded
+            p99 = max(r["ulp_p99"] for r in flake)
+            umax = max(r["ulp_max"] for r in flake)
             cases = sum(r["cases"] for r in graded)
             bad = sum(r["false_hits"] + r["false_misses"] + r["wrong_closest"] for r in graded)
             rate = bad / cases if cases else 0.0
@@ -69,7 +72,7 @@ def speed_vs_accuracy(d, records):
             ax2.scatter([ns], [max(rate, 1e-8)], color=c, marker=mk, s=60, label=f"{m} {p}")
             ax2.annotate(f"{bad}", (ns, max(rate, 1e-8)), textcoords="offset points", xytext=(5, 4), fontsize=7)
     ax1.set_xlabel(f"ns per ray-sphere test ({fam}, brute force)")
-    ax1.set_ylabel("t error [ULP]  (filled: worst family p99, hollow: max)")
+    ax1.set_ylabel("t error [ULP] on the sphereflake levels\n(filled: worst level p99, hollow: max)")
     ax1.set_yscale("log")
     ax1.set_title("Speed versus accuracy")
     ax1.grid(True, which="both", alpha=0.3)
@@ -95,8 +98,8 @@ def stability(d):
             x = [0.5 * (float(r["log10_ratio_lo"]) + float(r["log10_ratio_hi"])) for r in rs]
             p99 = [max(float(r["ulp_p99"]), FLOOR) for r in rs]
             rate = [max(int(r["misclassified"]) / max(int(r["cases"]), 1), 1e-7) for r in rs]
-            axes[0][col].plot(x, p99, marker="o", ms=3, color=COLORS[m], label=m)
-            axes[1][col].plot(x, rate, marker="o", ms=3, color=COLORS[m], label=m)
+            axes[0][col].plot(x, p99, marker="o", ms=3, color=COLORS[m], ls=STYLES[m], label=m)
+            axes[1][col].plot(x, rate, marker="o", ms=3, color=COLORS[m], ls=STYLES[m], label=m)
         axes[0][col].set_title(f"far tiny spheres, {p}")
         axes[0][col].set_yscale("log")
         axes[0][col].set_ylabel("p99 t error [ULP]")
