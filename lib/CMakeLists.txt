@@ -4,34 +4,13 @@ find_package(glm REQUIRED)
 add_library(rayproof INTERFACE)
 add_library(rayproof::rayproof ALIAS rayproof)
 
-# Every public header, listed (no globbing). lib/tests checks that this list matches the tree and
-# that each header compiles on its own.
-set(RAYPROOF_HEADERS
-  rayproof/bounding_sphere.hpp
-  rayproof/camera.hpp
-  rayproof/config.hpp
-  rayproof/detail/exact_float.hpp
-  rayproof/detail/float_bounds.hpp
-  rayproof/detail/sphere_exact.hpp
-  rayproof/detail/sphere_filter.hpp
-  rayproof/detail/sphere_query.hpp
-  rayproof/detail/small_limbs.hpp
-  rayproof/detail/sphere_stage0.hpp
-  rayproof/detail/unit_vector.hpp
-  rayproof/hit.hpp
-  rayproof/ray.hpp
-  rayproof/rayproof.hpp
-  rayproof/scene/sphereflake.hpp
-  rayproof/sphere/certified.hpp
-  rayproof/sphere/geometric.hpp
-  rayproof/sphere/geometric_press.hpp
-  rayproof/sphere/intersect.hpp
-  rayproof/sphere/naive.hpp
-  rayproof/sphere/press.hpp
-  rayproof/sphere/roots.hpp
-  rayproof/sphere/sphere.hpp
-  rayproof/vec.hpp
-)
+# Every public header, listed (no globbing), one list file per area so that areas can grow
+# independently. lib/tests checks that the union matches the tree and that each header compiles
+# on its own.
+set(RAYPROOF_HEADERS "")
+foreach(area core sphere planar triangle box mesh)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/headers/${area}.cmake")
+endforeach()
 set(RAYPROOF_HEADERS ${RAYPROOF_HEADERS} PARENT_SCOPE)
 list(TRANSFORM RAYPROOF_HEADERS PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/include/" OUTPUT_VARIABLE _rayproof_header_paths)
 

@@ -3,20 +3,12 @@ find_package(Catch2 2 REQUIRED CONFIG)
 include(Catch)
 
 # ---- unit tests -----------------------------------------------------------------------------
-add_executable(rayproof_unit_tests
-  test_main.cpp
-  test_sphere_methods.cpp
-  test_method_consistency.cpp
-  test_invalid_inputs.cpp
-  test_certified.cpp
-  test_naive_regression.cpp
-  test_exact_float.cpp
-  test_sphere_exact.cpp
-  test_bounding_sphere.cpp
-  test_camera.cpp
-  test_sphereflake.cpp
-  test_regressions.cpp
-)
+# Test sources, one list file per area (lib/tests/<area>.cmake), appended to this list.
+set(RAYPROOF_UNIT_TEST_SOURCES test_main.cpp)
+foreach(area sphere planar triangle box mesh)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake")
+endforeach()
+add_executable(rayproof_unit_tests ${RAYPROOF_UNIT_TEST_SOURCES})
 target_link_libraries(rayproof_unit_tests PRIVATE rayproof::rayproof Catch2::Catch2)
 rayproof_target_options(rayproof_unit_tests)
 # Test names contain no commas or brackets, so each discovered name is a valid Catch test spec.

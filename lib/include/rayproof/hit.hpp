@@ -20,12 +20,16 @@ inline constexpr std::uint32_t no_primitive = ~std::uint32_t(0);
 /// - `t_error` bounds |t - t_exact| where the method provides a proof of it (the certified
 ///   methods do); it is +inf when the method gives no bound. t_exact is the exact parameter of
 ///   the reported root for exactly the float/double inputs the routine received.
+/// - `u`, `v` are surface parameters where the shape defines them (triangle: the barycentric
+///   weights of v1 and v2, so the point is (1-u-v) v0 + u v1 + v v2); NaN otherwise.
 template <class T>
 struct Hit {
     T t = std::numeric_limits<T>::quiet_NaN();
     Vec3<T> normal{};
     std::uint32_t primitive = no_primitive;
     T t_error = std::numeric_limits<T>::infinity();
+    T u = std::numeric_limits<T>::quiet_NaN();
+    T v = std::numeric_limits<T>::quiet_NaN();
 };
 
 } // namespace rayproof

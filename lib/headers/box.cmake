@@ -1,0 +1,4 @@
+# Axis-aligned boxes: the slab tests.
+list(APPEND RAYPROOF_HEADERS
+  rayproof/box/box.hpp
+)

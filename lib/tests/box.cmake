@@ -1,0 +1,3 @@
+# Unit tests of the box routines.
+list(APPEND RAYPROOF_UNIT_TEST_SOURCES
+)
