@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sphere_conformance.hpp"
+#include "results.hpp"
 
 namespace rayproof::conformance {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "contracts.hpp"
-#include "sphere_conformance.hpp"
+#include "results.hpp"
 
 namespace rayproof::conformance {
 

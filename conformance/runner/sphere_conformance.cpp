@@ -15,6 +15,7 @@
 
 #include "parallel.hpp"
 #include "sphere_cases.hpp"
+#include "shape_runner.hpp"
 #include "sphere_oracle.hpp"
 #include "statistics.hpp"
 
@@ -36,23 +37,6 @@ void for_each_method(F&& f)
 }
 
 template <class T>
-constexpr ro::Precision precision_of()
-{
-    return std::is_same_v<T, float> ? ro::Precision::float32 : ro::Precision::float64;
-}
-
-template <class T>
-const char* precision_name()
-{
-    return std::is_same_v<T, float> ? "float" : "double";
-}
-
-bool selected(const std::vector<std::string>& list, const std::string& name)
-{
-    return list.empty() || std::find(list.begin(), list.end(), name) != list.end();
-}
-
-template <class T>
 ro::SphereInput to_input(const Ray<T>& r, const Sphere<T>& s)
 {
     ro::SphereInput in{};
@@ -69,73 +53,17 @@ ro::SphereInput to_input(const Ray<T>& r, const Sphere<T>& s)
 
 bool is_hit(ro::Verdict v) { return v == ro::Verdict::hit_near || v == ro::Verdict::hit_far; }
 
-template <class T>
-bool finite_hit(const Hit<T>& h)
+ExactAnswer exact_answer(const ro::SphereAnswer& a)
 {
-    auto f = [](T x) { return std::abs(x) <= std::numeric_limits<T>::max(); };
-    return f(h.t) && f(h.normal.x) && f(h.normal.y) && f(h.normal.z);
+    ExactAnswer e;
+    e.invalid = a.verdict == ro::Verdict::invalid;
+    e.hit = is_hit(a.verdict);
+    e.t = a.root;
+    return e;
 }
 
-/// ULPs of T at x (for expressing a bound in ULPs; diagnostics only).
-template <class T>
-double ulp_of(T x)
-{
-    const T a = std::abs(x);
-    if (!(a <= std::numeric_limits<T>::max())) return std::numeric_limits<double>::infinity();
-    return double(std::nextafter(a, std::numeric_limits<T>::infinity())) - double(a);
-}
-
-/// Whether a reported bound is looser than certified's accuracy claim, 2^-45·|t| + 1 ULP of T.
-template <class T>
-bool loose_bound(const Hit<T>& h)
-{
-    return !(double(h.t_error) <= 0x1p-45 * std::abs(double(h.t)) + ulp_of(h.t));
-}
-
-/// Per-case verdict of one method, kept for the stability bins.
-struct CaseOutcome {
-    std::uint8_t status = 0; // 0 agree, 1 false hit, 2 false miss
-    float ulp = -1;          // ULP error when both hit
-};
-
-/// Judges one method hit (or miss) against the oracle's answer, updating the row.
-template <class T>
-CaseOutcome judge(const std::optional<Hit<T>>& h, const ro::SphereAnswer& ans, Row& row,
-                  std::vector<double>& ulps)
-{
-    CaseOutcome out;
-    Diagnostics& d = row.diag;
-    Record& r = row.record;
-    const bool expected = is_hit(ans.verdict);
-    if (h) {
-        if (!finite_hit(*h)) {
-            ++d.nan_hits;
-            ++r.false_hits;
-            out.status = 1;
-            return out;
-        }
-        if (ans.verdict == ro::Verdict::invalid) ++d.invalid_hits;
-        if (!expected) {
-            ++r.false_hits;
-            out.status = 1;
-            return out;
-        }
-        const double ulp = ro::ulp_error(ans.root, double(h->t), precision_of<T>());
-        ulps.push_back(ulp);
-        out.ulp = float(ulp);
-        ++d.hits_compared;
-        if (std::abs(h->t_error) <= std::numeric_limits<T>::max()) {
-            ++d.bounded_hits;
-            if (!ro::within(ans.root, double(h->t), double(h->t_error))) ++d.bound_violations;
-            if (loose_bound(*h)) ++d.loose_bounds;
-            d.max_bound_ulps = std::max(d.max_bound_ulps, double(h->t_error) / ulp_of(h->t));
-        }
-    } else if (expected) {
-        ++r.false_misses;
-        out.status = 2;
-    }
-    return out;
-}
+using detail::finite_hit;
+using detail::selected;
 
 /// Wall time per call of `body(i)` over all i, repeated until min_seconds have passed.
 template <class Body>
@@ -198,7 +126,7 @@ void run_family(const std::string& family, const std::vector<rc::SphereCase<T>>&
                 const auto h = intersect(cases[i].ray, cases[i].sphere, method);
                 if (occluded(cases[i].ray, cases[i].sphere, method) != h.has_value())
                     ++row.diag.occluded_mismatch;
-                outcome[i] = judge<T>(h, answers[i], row, ulps[static_cast<std::size_t>(w)]);
+                outcome[i] = judge_hit<T>(h, exact_answer(answers[i]), row, ulps[static_cast<std::size_t>(w)]);
             }
         });
         Row total;
@@ -338,17 +266,9 @@ void run_flake(int level, int width, const Options& o, Results& res, bool image)
                         ++row.record.wrong_closest;
                         code = 3;
                     } else {
-                        const double u = ro::ulp_error(t.root, double(h.t), precision_of<T>());
+                        const double u = judge_agreed_hit(h, t.root, row.diag);
                         ulps[static_cast<std::size_t>(w)].push_back(u);
                         ulp = float(u);
-                        ++row.diag.hits_compared;
-                        if (std::abs(h.t_error) <= std::numeric_limits<T>::max()) {
-                            ++row.diag.bounded_hits;
-                            if (!ro::within(t.root, double(h.t), double(h.t_error))) ++row.diag.bound_violations;
-                            if (loose_bound(h)) ++row.diag.loose_bounds;
-                            row.diag.max_bound_ulps =
-                                std::max(row.diag.max_bound_ulps, double(h.t_error) / ulp_of(h.t));
-                        }
                     }
                 }
                 if (image) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sphere_conformance.hpp"
+#include "results.hpp"
 
 namespace rayproof::conformance {
 
