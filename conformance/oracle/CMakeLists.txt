@@ -1,4 +1,5 @@
-# conformance/oracle/: the exact ray–sphere oracle (CGAL interval filters + Gmpq, MPFR).
+# conformance/oracle/: the exact ray–sphere oracle (CGAL interval filters + Gmpq, MPFR) and the
+# planar oracle (planes, polygons, triangles, boxes, meshes; Interval_nt filters + Mpzf/Gmpq).
 # Independent of lib/ in its computations; the tests use lib/ only to build inputs.
 
 add_library(rayproof_oracle STATIC
@@ -7,6 +8,11 @@ add_library(rayproof_oracle STATIC
   ulp_error.cpp
   closest.cpp
   detail/exact_query.cpp
+  planar_common.cpp
+  planar_plane.cpp
+  planar_triangle.cpp
+  planar_box.cpp
+  planar_mesh.cpp
 )
 add_library(rayproof::oracle ALIAS rayproof_oracle)
 target_include_directories(rayproof_oracle PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -32,6 +38,12 @@ add_executable(rayproof_oracle_tests
   tests/test_closest.cpp
   tests/test_filter.cpp
   tests/test_timing.cpp
+  tests/test_planar_plane.cpp
+  tests/test_planar_triangle.cpp
+  tests/test_planar_box.cpp
+  tests/test_planar_mesh.cpp
+  tests/test_planar_filter.cpp
+  tests/test_planar_timing.cpp
 )
 target_link_libraries(rayproof_oracle_tests PRIVATE rayproof::oracle rayproof::cases Catch2::Catch2)
 rayproof_target_options(rayproof_oracle_tests)

@@ -1,4 +1,7 @@
 # Indexed triangle meshes.
 list(APPEND RAYPROOF_HEADERS
+  rayproof/mesh/access.hpp
+  rayproof/mesh/bounding_box.hpp
+  rayproof/mesh/intersect.hpp
   rayproof/mesh/triangle_mesh.hpp
 )

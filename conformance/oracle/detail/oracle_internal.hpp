@@ -11,8 +11,12 @@
 #endif
 #include <CGAL/Gmpq.h>
 #include <CGAL/Interval_nt.h>
+#include <CGAL/Mpzf.h>
 #include <mpfr.h>
 
+#include <optional>
+
+#include "planar_oracle.hpp"
 #include "sphere_oracle.hpp"
 
 namespace rayproof::oracle::detail {
@@ -227,5 +231,100 @@ bool ray_is_valid(const double e[3], const double d[3], double t_min, double t_m
 bool sphere_is_valid(const double c[3], double radius) noexcept;
 /// Throws std::invalid_argument if precision is float32 and a non-NaN value is not a float.
 void check_precision(const double* values, int n, Precision precision);
+
+// ==== planar shapes (planar_*.cpp) ============================================================
+
+/// Exact ring of the planar predicates: sums and products of doubles, exactly. CGAL::Mpzf
+/// (binary floating point with an exact arbitrary-length significand, small values without
+/// heap allocation) where CGAL provides it, CGAL::Gmpq otherwise.
+#ifdef CGAL_HAS_MPZF
+using Ring = CGAL::Mpzf;
+#else
+using Ring = CGAL::Gmpq;
+#endif
+
+/// Exact sign of a ring value (-1, 0, +1).
+inline int ring_sign(const Ring& x) { return static_cast<int>(CGAL::sign(x)); }
+/// The ring value as a rational, exactly.
+inline CGAL::Gmpq to_gmpq(const Ring& x) { return static_cast<CGAL::Gmpq>(x); }
+/// Rigorous enclosure of a ring value (call inside a NearestScope).
+inline I ring_interval(const Ring& x)
+{
+    const std::pair<double, double> p = CGAL::to_interval(x);
+    return I(p.first, p.second);
+}
+
+/// Upward-rounded a - b and a / b (inside an UpwardScope). The operands and the result pass
+/// through CGAL::IA_opacify, so no rewrite that is valid only under round-to-nearest (such as
+/// -(x / y) -> (-x) / y) can change the rounding direction.
+inline double sub_up(double a, double b) { return CGAL::IA_opacify(CGAL::IA_opacify(a) - CGAL::IA_opacify(b)); }
+inline double div_up(double a, double b) { return CGAL::IA_opacify(CGAL::IA_opacify(a) / CGAL::IA_opacify(b)); }
+
+/// +1 when every value of x is > t, -1 when every value is <= t, 0 when undecided (NaN bounds
+/// included): the filter of "t in (t0, ...": x > t0" and "x <= t1".
+inline int above(const I& x, double t) noexcept
+{
+    const double lo = x.inf(), hi = x.sup();
+    if (std::isnan(lo) || std::isnan(hi)) return 0;
+    if (lo > t) return 1;
+    if (hi <= t) return -1;
+    return 0;
+}
+
+/// The clamped interval of a ray (rules "ray" of planar_oracle.hpp); no precision check.
+enum class RayState { invalid, empty, ok };
+RayState clamp_ray(const RayInput& ray, Precision precision, double& t0, double& t1) noexcept;
+/// check_precision over the ray's eight values.
+void check_ray_precision(const RayInput& ray, Precision precision);
+
+/// Exact ray–triangle quantities for triangle (a, b, c) (three doubles each) relative to the
+/// origin e: w0 = d·((b-e)×(c-e)), w1 = d·((c-e)×(a-e)), w2 = d·((a-e)×(b-e)), S = w0+w1+w2 = d·N
+/// and T = det[a-e, b-e, c-e] = N·(a - e); the plane is met at t = T/S with barycentric weights
+/// (w0, w1, w2)/S. Build in a NearestScope.
+struct TriangleExact {
+    Ring w[3];
+    Ring s;
+    Ring t_num;
+    TriangleExact(const double e[3], const double d[3], const double* a, const double* b, const double* c);
+    /// Exact sign of t - x, t = T/S (requires S != 0).
+    int compare_t(double x) const;
+};
+
+/// Interval enclosures of the same quantities (construct inside an UpwardScope).
+struct TriangleIntervals {
+    I rel[3][3]; // a - e, b - e, c - e
+    I bc[3];     // (b - e) × (c - e)
+    I w[3];
+    I s;
+    TriangleIntervals(const double e[3], const double d[3], const double* a, const double* b, const double* c);
+    /// Enclosure of T = (a - e)·((b - e)×(c - e)).
+    I t_num() const { return rel[0][0] * bc[0] + rel[0][1] * bc[1] + rel[0][2] * bc[2]; }
+};
+
+/// Result of the filtered exact triangle test.
+struct TriangleTest {
+    enum Kind { miss, hit, parallel } kind = miss; ///< parallel: S == 0 exactly
+    bool coplanar = false;   ///< parallel with w0 = w1 = w2 = 0 (line in the plane, or N == 0)
+    int sigma = 0;           ///< sign of S (hits)
+    int s_sign = uncertain;  ///< exact sign of S when it was decided (always for hits and parallel)
+    double t_lo = 0, t_hi = 0; ///< rigorous enclosure of t (hits)
+};
+
+/// Classifies the closed triangle (a, b, c) against the ray on (t0, t1] (finite t0 < t1) exactly:
+/// hit iff w0, w1, w2 are all >= 0 or all <= 0, not all 0, and T/S in (t0, t1]. `parallel` is
+/// reported only when S == 0 is known exactly (w's not all of one sign gives `miss` without
+/// deciding S). Call inside an UpwardScope; exact work (filling `exact` on first need) runs in a
+/// NearestScope.
+TriangleTest test_triangle(const double e[3], const double d[3], const double* a, const double* b,
+                           const double* c, double t0, double t1, std::optional<TriangleExact>& exact);
+
+/// Exact coplanar contact: for a non-degenerate triangle whose plane contains the line (all w
+/// zero), true iff the segment (t0, t1] meets the closed triangle. Rationals; call in a
+/// NearestScope.
+bool coplanar_segment_meets(const double e[3], const double d[3], const double* a, const double* b,
+                            const double* c, double t0, double t1);
+
+/// Exact: N = (b - a) × (c - a) == 0 (collinear or coincident vertices). Any scope.
+bool triangle_degenerate(const double* a, const double* b, const double* c);
 
 } // namespace rayproof::oracle::detail

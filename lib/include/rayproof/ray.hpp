@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "rayproof/detail/float_bounds.hpp"
 #include "rayproof/vec.hpp"
 
 namespace rayproof {
@@ -35,6 +36,19 @@ constexpr Ray<T> make_ray(const Vec3<T>& origin, const Vec3<T>& direction, T t_m
                           T t_max = std::numeric_limits<T>::infinity()) noexcept
 {
     return Ray<T>{origin, direction, t_min, t_max};
+}
+
+/// True when the ray can hit anything: finite origin and direction, a non-zero direction, no
+/// NaN bound and t_min < t_max (infinite bounds are allowed).
+template <class T>
+inline bool is_valid(const Ray<T>& r) noexcept
+{
+    using detail::is_finite;
+    const bool finite = is_finite(r.origin.x) && is_finite(r.origin.y) && is_finite(r.origin.z) &&
+                        is_finite(r.direction.x) && is_finite(r.direction.y) &&
+                        is_finite(r.direction.z);
+    const bool nonzero = r.direction.x != T(0) || r.direction.y != T(0) || r.direction.z != T(0);
+    return finite && nonzero && r.t_min < r.t_max; // false for NaN bounds
 }
 
 } // namespace rayproof

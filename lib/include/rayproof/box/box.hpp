@@ -17,4 +17,12 @@ struct Box {
     Vec3<T> hi{-std::numeric_limits<T>::infinity()};
 };
 
+/// True when the box contains no point: lo > hi in some component, or a NaN bound (the default
+/// Box is empty). Every box routine reports a miss for an empty box.
+template <class T>
+inline bool is_empty(const Box<T>& b) noexcept
+{
+    return !(b.lo.x <= b.hi.x && b.lo.y <= b.hi.y && b.lo.z <= b.hi.z);
+}
+
 } // namespace rayproof

@@ -63,6 +63,8 @@ inline T next_down(T x) noexcept
 template <class T, class W>
 inline T round_bound_up(W bound) noexcept
 {
+    // Converting a value beyond T's range is undefined behaviour: saturate first.
+    if (!(bound <= static_cast<W>(std::numeric_limits<T>::max()))) return std::numeric_limits<T>::infinity();
     T r = static_cast<T>(bound);
     RAYPROOF_FP_BARRIER(r); // keep the narrowing (see config.hpp)
     if (static_cast<W>(r) < bound && r < std::numeric_limits<T>::max()) {
@@ -83,6 +85,12 @@ inline T round_bound_up(W bound) noexcept
 template <class T, class W>
 inline T narrow(W x, W& rounding_error) noexcept
 {
+    // Beyond T's range the conversion is undefined: saturate to the largest finite T.
+    const W big = static_cast<W>(std::numeric_limits<T>::max());
+    if (!(std::abs(x) <= big)) {
+        rounding_error = x == x ? std::abs(x) - big : x;
+        return x == x ? std::copysign(std::numeric_limits<T>::max(), static_cast<T>(x > 0 ? 1 : -1)) : static_cast<T>(x);
+    }
     T r = static_cast<T>(x);
     RAYPROOF_FP_BARRIER(r); // keep the narrowing (see config.hpp)
     rounding_error = std::abs(x - static_cast<W>(r));

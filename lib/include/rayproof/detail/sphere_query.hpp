@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "rayproof/detail/enclosure.hpp"
 #include "rayproof/sphere/sphere.hpp"
 
 namespace rayproof::detail {
@@ -35,12 +36,5 @@ inline SphereQuery<W> make_query(const Ray<T>& ray, const Sphere<T>& s) noexcept
     q.t_max = static_cast<W>(std::min(ray.t_max, big));
     return q;
 }
-
-/// A root estimate t with a proven bound |t - t_exact| <= err.
-template <class W>
-struct Enclosure {
-    W t = W(0);
-    W err = std::numeric_limits<W>::infinity();
-};
 
 } // namespace rayproof::detail

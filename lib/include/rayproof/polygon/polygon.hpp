@@ -2,8 +2,10 @@
 // vertices), defined exactly by its plane and the projection of its vertices.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
+#include "rayproof/detail/float_bounds.hpp"
 #include "rayproof/plane/plane.hpp"
 
 namespace rayproof {
@@ -18,5 +20,39 @@ struct Polygon {
     Plane<T> plane;
     std::vector<Vec3<T>> vertices;
 };
+
+/// The projection of the normative edge rule: drop the dominant axis k of the normal (largest
+/// |n_k|, ties to the lowest index); the 2D coordinates are the remaining axes in increasing index
+/// order, x = axis x, y = axis y (k = 0: (y, z); k = 1: (x, z); k = 2: (x, y)).
+struct Projection {
+    int k, x, y;
+};
+
+template <class T>
+inline Projection projection(const Vec3<T>& normal) noexcept
+{
+    const T a0 = std::fabs(normal.x), a1 = std::fabs(normal.y), a2 = std::fabs(normal.z);
+    int k = 0;
+    T m = a0;
+    if (a1 > m) {
+        k = 1;
+        m = a1;
+    }
+    if (a2 > m) k = 2;
+    return Projection{k, k == 0 ? 1 : 0, k == 2 ? 1 : 2};
+}
+
+/// A polygon can be hit only if it has at least 3 vertices, a valid plane (finite, non-zero
+/// normal, finite d) and finite vertex coordinates. (A polygon whose projection has zero area —
+/// e.g. collinear vertices — is valid but contains no point: the crossing count is even
+/// everywhere.)
+template <class T>
+inline bool is_valid(const Polygon<T>& p) noexcept
+{
+    if (p.vertices.size() < 3 || !is_valid(p.plane)) return false;
+    for (const Vec3<T>& v : p.vertices)
+        if (!(detail::is_finite(v.x) && detail::is_finite(v.y) && detail::is_finite(v.z))) return false;
+    return true;
+}
 
 } // namespace rayproof

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "rayproof/config.hpp"
+#include "rayproof/detail/materialize.hpp"
 #include "rayproof/detail/sphere_exact.hpp"
 #include "rayproof/detail/sphere_filter.hpp"
 #include "rayproof/detail/sphere_stage0.hpp"
@@ -49,16 +50,20 @@ struct Certified {
     static constexpr const char* name = "certified";
 
     template <class T>
-    static RAYPROOF_INLINE std::optional<Hit<T>> intersect(const Ray<T>& ray, const Sphere<T>& s) noexcept
+    static RAYPROOF_INLINE std::optional<Hit<T>> intersect(const Ray<T>& ray_in, const Sphere<T>& s_in) noexcept
     {
+        const Ray<T> ray = detail::materialize(ray_in);
+        const Sphere<T> s = detail::materialize(s_in);
         detail::LineTerms<double> k;
         if (stage0_misses(ray, s, k)) return std::nullopt;
         return decide<T>(ray, s, k, true, nullptr);
     }
 
     template <class T>
-    static RAYPROOF_INLINE bool occluded(const Ray<T>& ray, const Sphere<T>& s) noexcept
+    static RAYPROOF_INLINE bool occluded(const Ray<T>& ray_in, const Sphere<T>& s_in) noexcept
     {
+        const Ray<T> ray = detail::materialize(ray_in);
+        const Sphere<T> s = detail::materialize(s_in);
         detail::LineTerms<double> k;
         if (stage0_misses(ray, s, k)) return false;
         return decide<T>(ray, s, k, false, nullptr).has_value();
@@ -66,8 +71,10 @@ struct Certified {
 
     /// The exact first-root outcome (for tests and conformance; same stages, no Hit built).
     template <class T>
-    static detail::SphereOutcome outcome(const Ray<T>& ray, const Sphere<T>& s) noexcept
+    static detail::SphereOutcome outcome(const Ray<T>& ray_in, const Sphere<T>& s_in) noexcept
     {
+        const Ray<T> ray = detail::materialize(ray_in);
+        const Sphere<T> s = detail::materialize(s_in);
         detail::LineTerms<double> k;
         if (stage0_misses(ray, s, k)) return detail::SphereOutcome::miss;
         detail::SphereOutcome o = detail::SphereOutcome::miss;

@@ -18,19 +18,6 @@ struct Sphere {
     T radius = T(0);
 };
 
-/// True when the ray can hit anything: finite origin and direction, a non-zero direction, no
-/// NaN bound and t_min < t_max (infinite bounds are allowed).
-template <class T>
-inline bool is_valid(const Ray<T>& r) noexcept
-{
-    using detail::is_finite;
-    const bool finite = is_finite(r.origin.x) && is_finite(r.origin.y) && is_finite(r.origin.z) &&
-                        is_finite(r.direction.x) && is_finite(r.direction.y) &&
-                        is_finite(r.direction.z);
-    const bool nonzero = r.direction.x != T(0) || r.direction.y != T(0) || r.direction.z != T(0);
-    return finite && nonzero && r.t_min < r.t_max; // false for NaN bounds
-}
-
 /// True when the sphere is non-empty: finite center, finite radius > 0.
 template <class T>
 inline bool is_valid(const Sphere<T>& s) noexcept

@@ -1,0 +1,170 @@
+// rayproof/detail/triangle_watertight.hpp — the machinery of the watertight ray–triangle method
+// (Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1), 2013): the per-ray
+// shear, the sheared vertices, the exact-sign fallback for the edge functions, and the t error
+// bound (after pbrt-v4 Triangle::Intersect, completed; derivation in docs/numerics_triangle_box.md).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+#include <utility>
+
+#include "rayproof/config.hpp"
+#include "rayproof/detail/exact_float.hpp"
+#include "rayproof/detail/float_bounds.hpp"
+#include "rayproof/detail/enclosure.hpp"
+#include "rayproof/detail/triangle_normal.hpp" // triangle_wide_t
+#include "rayproof/ray.hpp"
+
+namespace rayproof::detail {
+
+/// The per-ray constants of Woop et al. §3: kz = the dominant axis of |d| (ties to the lowest
+/// index), kx, ky the next two, swapped when d[kz] < 0 to keep the winding; the shear
+/// sx = d[kx]/d[kz], sy = d[ky]/d[kz] and sz = 1/d[kz]. In sheared space the ray is the +z axis
+/// from the origin and t = z.
+template <class T>
+struct WatertightShear {
+    int kx = 0, ky = 1, kz = 2;
+    T sx = T(0), sy = T(0), sz = T(0);
+};
+
+template <class T>
+RAYPROOF_INLINE WatertightShear<T> make_watertight_shear(const Vec3<T>& d) noexcept
+{
+    WatertightShear<T> s;
+    const T ax = std::fabs(d.x), ay = std::fabs(d.y), az = std::fabs(d.z);
+    s.kz = ax >= ay ? (ax >= az ? 0 : 2) : (ay >= az ? 1 : 2);
+    s.kx = s.kz == 2 ? 0 : s.kz + 1;
+    s.ky = s.kx == 2 ? 0 : s.kx + 1;
+    if (d[s.kz] < T(0)) std::swap(s.kx, s.ky);
+    s.sx = d[s.kx] / d[s.kz];
+    s.sy = d[s.ky] / d[s.kz];
+    s.sz = T(1) / d[s.kz];
+    return s;
+}
+
+/// The three vertices translated to the ray origin (a: components kx, ky, kz of v - e, rounded
+/// once) and sheared (x = a_kx - sx a_kz, y = a_ky - sy a_kz), all in T as the paper computes
+/// them. These x, y values define the 2D predicate the method decides exactly.
+template <class T>
+struct WatertightVertices {
+    T ax[3], ay[3], az[3]; // translated: components kx, ky, kz of v_i - e
+    T x[3], y[3];          // sheared
+};
+
+template <class T>
+RAYPROOF_INLINE WatertightVertices<T> make_watertight_vertices(const Vec3<T>& e, const Vec3<T>* v,
+                                                               const WatertightShear<T>& s) noexcept
+{
+    WatertightVertices<T> w;
+    for (int i = 0; i < 3; ++i) {
+        const Vec3<T> a = v[i] - e;
+        w.ax[i] = a[s.kx];
+        w.ay[i] = a[s.ky];
+        w.az[i] = a[s.kz];
+        T px = s.sx * w.az[i], py = s.sy * w.az[i];
+        RAYPROOF_FP_BARRIER(px); // no FMA: the same vertex must shear bit-identically everywhere
+        RAYPROOF_FP_BARRIER(py);
+        w.x[i] = w.ax[i] - px;
+        w.y[i] = w.ay[i] - py;
+    }
+    return w;
+}
+
+/// fl(fl(a b) - fl(c d)) with both products rounded on their own: an FMA-contracted form
+/// fl(a b - fl(c d)) (clang's default -ffp-contract=on with FMA hardware, GCC in GNU mode) is
+/// non-zero when a b = c d exactly, with a sign that the neighbouring triangle's mirrored
+/// evaluation contradicts — the monotonicity argument of the watertight test needs this form.
+template <class T>
+RAYPROOF_INLINE T watertight_difference_of_products(T a, T b, T c, T d) noexcept
+{
+    T p = a * b, q = c * d;
+    RAYPROOF_FP_BARRIER(p);
+    RAYPROOF_FP_BARRIER(q);
+    return p - q;
+}
+
+/// The edge functions of Woop et al. §3 (U, V, W: the weights of v0, v1, v2), in T:
+/// e_i = x_k y_j - y_k x_j for (j, k) = (1, 2), (2, 0), (0, 1), each product rounded on its own.
+template <class T>
+RAYPROOF_INLINE void watertight_edges(const WatertightVertices<T>& w, T e[3]) noexcept
+{
+    e[0] = watertight_difference_of_products(w.x[2], w.y[1], w.y[2], w.x[1]);
+    e[1] = watertight_difference_of_products(w.x[0], w.y[2], w.y[0], w.x[2]);
+    e[2] = watertight_difference_of_products(w.x[1], w.y[0], w.y[1], w.x[0]);
+}
+
+/// Exact signs of the edge functions of the (already rounded) sheared coordinates and their
+/// values in the wide type W (the paper's double-precision fallback, Woop et al. §3, made exact
+/// for double inputs):
+/// - T = float, W = double: the products of two floats are exact in double and the rounded
+///   difference of two doubles has the exact sign, so sign(e~_i) = sign(e_i).
+/// - T = double: the products and differences in ExactFloat; values rounded to W (relative 3u_W).
+/// Returns false when a sheared coordinate is not finite (outside the method's domain).
+template <class T, class W>
+inline bool watertight_exact_edges(const WatertightVertices<T>& w, W e[3], int sign[3])
+{
+    for (int i = 0; i < 3; ++i)
+        if (!(is_finite(w.x[i]) && is_finite(w.y[i]))) return false;
+    constexpr int j[3] = {1, 2, 0}, k[3] = {2, 0, 1};
+    if constexpr (std::is_same_v<T, float>) {
+        static_assert(std::is_same_v<W, double>, "float's wide type is double");
+        for (int i = 0; i < 3; ++i) {
+            e[i] = double(w.x[k[i]]) * double(w.y[j[i]]) - double(w.y[k[i]]) * double(w.x[j[i]]);
+            sign[i] = e[i] > 0 ? 1 : (e[i] < 0 ? -1 : 0);
+        }
+    } else {
+        using X = ExactFloat;
+        for (int i = 0; i < 3; ++i) {
+            const X ex = X(w.x[k[i]]) * X(w.y[j[i]]) - X(w.y[k[i]]) * X(w.x[j[i]]);
+            sign[i] = ex.sign();
+            W err;
+            e[i] = ex.template to<W>(err);
+        }
+    }
+    return true;
+}
+
+/// Bound on |t~ - t| where t is the exact parameter of the plane hit for the ORIGINAL inputs
+/// (not the sheared ones) and t~ the reported value, from the quantities the method computed
+/// (any of its two paths; all arguments widened to W, the constants those of T). The pbrt-v4
+/// derivation (Pharr, Jakob, Humphreys, "Physically Based Rendering", 4th ed., §6.8.4) with three
+/// completions: the shear term uses |a_kz| (pbrt uses the scaled z, which is smaller when
+/// |d_kz| > 1), the denominator's error is included (pbrt bounds only the numerator: enough for
+/// its t > 0 test, not for |t~ - t|), and underflow terms η are kept. See
+/// docs/numerics_triangle_box.md, "watertight: the t error bound". Returns +inf when the
+/// computed determinant does not dominate its own error bound (nothing is proven then).
+template <class T, class W>
+inline W watertight_t_error(const WatertightVertices<T>& v, const W z[3], const W e[3], W det, W t) noexcept
+{
+    const auto g = [](int n) { return static_cast<W>(gamma<T>(n)); };
+    const W eta = static_cast<W>(underflow_eta<T>());
+    W mx = 0, my = 0, dx = 0, dy = 0, sum_e = 0, sum_z = 0, sum_ez = 0, sum_edz = 0;
+    W dz[3];
+    for (int i = 0; i < 3; ++i) {
+        const W ax = std::abs(W(v.ax[i])), ay = std::abs(W(v.ay[i])), az = std::abs(W(v.az[i]));
+        mx = std::max(mx, std::abs(W(v.x[i])));
+        my = std::max(my, std::abs(W(v.y[i])));
+        dx = std::max(dx, g(5) * (ax + az) + W(2) * eta);
+        dy = std::max(dy, g(5) * (ay + az) + W(2) * eta);
+        dz[i] = g(4) * std::abs(z[i]) + W(3) * eta * (W(1) + az);
+    }
+    const W de = W(2) * g(2) * mx * my + W(2) * (dx * my + mx * dy + dx * dy) + W(2) * eta;
+    for (int i = 0; i < 3; ++i) {
+        const W ae = std::abs(e[i]), az = std::abs(z[i]);
+        sum_e += ae;
+        sum_z += az;
+        sum_ez += ae * az;
+        sum_edz += (ae + de) * dz[i];
+    }
+    const W d_det = W(3) * de + g(2) * sum_e;
+    const W d_num = g(3) * sum_ez + de * sum_z + sum_edz + W(4) * eta;
+    const W ad = std::abs(det);
+    if (!(ad > d_det)) return std::numeric_limits<W>::infinity();
+    const W q = (std::abs(t) + eta) / (W(1) - g(2)); // >= |N~/D~|
+    const W err = inflate((d_num + q * d_det) / (ad - d_det) + g(2) * q + eta);
+    return err == err ? err : std::numeric_limits<W>::infinity();
+}
+
+} // namespace rayproof::detail
