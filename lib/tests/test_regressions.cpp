@@ -92,3 +92,29 @@ TEST_CASE("regression: narrowing is not optimised away (GCC 12 SLP)", "[regressi
     const float up = detail::round_bound_up<float>(0x1.0000001p0);
     CHECK(double(up) >= 0x1.0000001p0);
 }
+
+// Bug 4: exact_root_enclosure rounded the exact discriminant to double before its square root;
+// for a subnormal centre offset (exact D = 2^-32·(2ε - ε²), ε ≈ 5e-321) D underflowed to 0, its
+// relative error was then taken as 0, and the root ~1.3e-155 came out as t = 0 with t_error =
+// 4.9e-324. Fixed by working on mantissa/exponent pairs (ExactFloat::split). Found by the CI
+// fuzzing run (fuzz_sphere, seed 20261214; input in fuzz/regressions/sphere/).
+TEST_CASE("regression: certified double: subnormal centre, origin on the surface", "[regression]")
+{
+    const double eps = 0x0.000003fdp-1022;
+    const Sphere<double> s{{0, eps, 0}, 1};
+    const Ray<double> r{{0, 1, 0}, {0, 0, 0x1p-16}};
+    const auto h = intersect(r, s, sphere_method::certified);
+    REQUIRE(h.has_value());
+    // Exact far root: t^2·2^-32 = 1 - (1 - ε)^2 = ε(2 - ε), t = 2^16·sqrt(ε(2 - ε)).
+    const long double exact = std::ldexp(std::sqrt(static_cast<long double>(eps) * (2.0L - eps)), 16);
+    CHECK(h->t > 0);
+    CHECK(std::abs(static_cast<long double>(h->t) - exact) <= static_cast<long double>(h->t_error));
+    CHECK(h->t_error <= 0x1p-44 * h->t);
+    // The exact split itself: no under- or overflow for magnitudes outside double's range.
+    const detail::ExactFloat tiny = detail::ExactFloat(eps) * detail::ExactFloat(eps);
+    int e = 0;
+    const double m = tiny.split<double>(e);
+    CHECK((std::abs(m) >= 0.5 && std::abs(m) < 1.0));
+    CHECK(std::abs(std::ldexp(static_cast<long double>(m), e) - static_cast<long double>(eps) * eps) <=
+          0x1p-50L * static_cast<long double>(eps) * eps);
+}

@@ -109,6 +109,25 @@ public:
         return neg_ ? -v : v;
     }
 
+    /// The value as m·2^e without over- or underflow: returns m (0, or |m| in [0.5, 1)) and sets
+    /// e, with |m·2^e - value| <= 3u·|m|·2^e (u the unit roundoff of W; the top three limbs, two
+    /// roundings and the truncated tail as in to()). For quantities whose magnitude W cannot hold
+    /// (the exact discriminant of a query with subnormal inputs: regression
+    /// "certified double: subnormal centre, origin on the surface").
+    template <class W>
+    W split(int& e) const
+    {
+        e = 0;
+        if (mag_.empty()) return W(0);
+        const std::size_t n = mag_.size();
+        W m = 0;
+        for (std::size_t k = 0; k < 3 && k < n; ++k) m = m * W(4294967296.0) + W(mag_[n - 1 - k]);
+        int k = 0;
+        const W f = std::frexp(m, &k); // exact: m is a normal number below 2^96
+        e = k + 32 * (exp_ + static_cast<int>(n > 3 ? n - 3 : 0));
+        return neg_ ? -f : f;
+    }
+
     /// Approximate value (for diagnostics only; may overflow to inf).
     double approx() const
     {

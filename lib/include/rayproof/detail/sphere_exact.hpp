@@ -53,43 +53,57 @@ inline SphereOutcome sphere_exact_outcome(const SphereQuery<double>& q, ExactSph
     return SphereOutcome::miss;
 }
 
-/// Enclosure of the larger (far) or smaller root from the exact coefficients (D >= 0): each is
-/// rounded to W with a relative error r_x <= 3u (ExactFloat::to), then the Press form
-/// (Numerical Recipes §5.6) — no cancellation — so |t - t_exact| <= about 8u|t| whatever the
-/// conditioning of the query (tangent rays, origins on the surface, roots near 0). D = 0 gives
-/// the double root b/a; cc = 0 gives the root 0 exactly.
+/// Enclosure of the larger (far) or smaller root from the exact coefficients (D >= 0). Each
+/// coefficient is split into m·2^e (ExactFloat::split: relative error <= 3u, no under- or
+/// overflow whatever the inputs' exponents), then the Press form (Numerical Recipes §5.6) — no
+/// cancellation — on mantissas with the exponents kept apart, so |t - t_exact| <= about 8u|t|
+/// whatever the conditioning of the query (tangent rays, origins on the surface, roots near 0)
+/// and whatever the scale (a discriminant below W's range still gives a normal root: regression
+/// "certified double: subnormal centre, origin on the surface"). Only the final t is rounded
+/// into W's range: a subnormal t adds the smallest subnormal, an overflowing t gives err = inf.
+/// D = 0 gives the double root b/a; cc = 0 gives the root 0 exactly.
 template <class W>
 inline Enclosure<W> exact_root_enclosure(const ExactSphereTerms& x, bool far) noexcept
 {
     constexpr W u = std::numeric_limits<W>::epsilon() / W(2);
-    W ea, eb, ec, ed;
-    const W a = x.a.to<W>(ea), b = x.b.to<W>(eb), cc = x.cc.to<W>(ec), disc = x.disc.to<W>(ed);
-    auto rel = [](W err, W v) { return v != W(0) ? err / std::abs(v) : W(0); };
-    const W ra = rel(ea, a), rb = rel(eb, b), rc = rel(ec, cc), rd = rel(ed, disc);
+    int ea = 0, eb = 0, ec = 0, ed = 0;
+    const W ma = x.a.split<W>(ea), mb = x.b.split<W>(eb), mc = x.cc.split<W>(ec), md = x.disc.split<W>(ed);
+    auto rel = [u](W m) { return m != W(0) ? W(3) * u : W(0); }; // zero is exact
+    const W ra = rel(ma), rb = rel(mb), rc = rel(mc), rd = rel(md);
     const W slack = W(1) + W(64) * u; // the few roundings in forming the bound itself
-    if (x.disc.sign() == 0) { // double root b/a
-        const W t = b / a;
-        const W r = (rb + ra + u) / (W(1) - ra);
-        return {t, std::abs(t) * r * slack + (std::abs(t) < std::numeric_limits<W>::min() ? std::numeric_limits<W>::denorm_min() : W(0))};
+    // The final scaling into W: exact unless t leaves W's normal range.
+    auto finish = [slack](W m, int e, W r) -> Enclosure<W> {
+        const W t = std::ldexp(m, e);
+        constexpr W tiny = std::numeric_limits<W>::min();
+        W err = std::abs(t) * r * slack;
+        if (std::abs(t) < tiny || err < tiny) err += std::numeric_limits<W>::denorm_min();
+        if (!(err == err) || !(std::abs(t) <= std::numeric_limits<W>::max())) err = std::numeric_limits<W>::infinity();
+        return {t, err};
+    };
+    if (x.disc.sign() == 0) // double root b/a
+        return finish(mb / ma, eb - ea, (rb + ra + u) / (W(1) - ra));
+    // sqrt(D) = sqrt(m_D·2^(e_D)) with e_D made even; sqrt halves the relative error, then rounds.
+    W ms = md;
+    int es = ed;
+    if (es % 2 != 0) {
+        ms *= W(2);
+        es -= 1;
     }
+    ms = std::sqrt(ms);
+    es /= 2;
+    const W rs = rd / W(2) + u;
+    // q = b + sign(b) sqrt(D): same signs, no cancellation; aligned to the larger exponent (the
+    // smaller term may underflow there by at most half a subnormal of a result >= 0.5: one more u).
     const bool pos = x.b.sign() >= 0;
-    const W sq = std::sqrt(disc);
-    const W rs = rd / W(2) + u;                       // sqrt halves the relative error, then rounds
-    const W q = b + (pos ? sq : -sq);                 // same signs: relative error <= max + u
-    const W rq = std::max(rb, rs) + u;
-    W t, r;
-    if (far == pos) { // t = q/a
-        t = q / a;
-        r = (rq + ra + u) / (W(1) - ra);
-    } else {          // t = cc/q
-        if (x.cc.sign() == 0) return {W(0), W(0)};
-        t = cc / q;
-        r = (rc + rq + u) / (W(1) - rq);
-    }
-    W err = std::abs(t) * r * slack;
-    if (std::abs(t) < std::numeric_limits<W>::min()) err += std::numeric_limits<W>::denorm_min();
-    if (!(err == err) || !(std::abs(t) <= std::numeric_limits<W>::max())) err = std::numeric_limits<W>::infinity();
-    return {t, err};
+    const int eq = mb != W(0) ? std::max(eb, es) : es;
+    const W sb = mb != W(0) ? std::ldexp(mb, eb - eq) : W(0);
+    const W ss = std::ldexp(ms, es - eq);
+    const W mq = sb + (pos ? ss : -ss);
+    const W rq = std::max(rb, rs) + W(2) * u;
+    if (far == pos) // t = q/a
+        return finish(mq / ma, eq - ea, (rq + ra + u) / (W(1) - ra));
+    if (x.cc.sign() == 0) return {W(0), W(0)}; // t = cc/q = 0 exactly
+    return finish(mc / mq, ec - eq, (rc + rq + u) / (W(1) - rq));
 }
 
 } // namespace rayproof::detail
