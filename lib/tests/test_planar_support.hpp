@@ -22,6 +22,7 @@
 
 namespace rayproof_test {
 
+using rayproof::Edges;
 using rayproof::Faces;
 using rayproof::Plane;
 using rayproof::Polygon;
@@ -141,14 +142,30 @@ int dominant_axis(const Vec3<T>& n)
 ///   (1) a.y > q.y  <=>  side·(M a.y - Q.y) > 0;
 ///   (2) s(q.x - a.x)(b.y - a.y) < s(q.y - a.y)(b.x - a.x)
 ///       <=>  s·side·(Q.x - M a.x)(b.y - a.y) < s·side·(Q.y - M a.y)(b.x - a.x).
+/// With Edges::closed also true when q lies on an edge segment (a, b): orient(a, b, q) = 0, i.e.
+/// (b.x - a.x)(Q.y - M a.y) - (b.y - a.y)(Q.x - M a.x) = 0, and min(a, b) <= q <= max(a, b) per
+/// coordinate, with sign(v - q) = side·sign(M v - Q).
 template <class T>
-bool reference_inside(const Ray<T>& r, const Polygon<T>& poly)
+bool reference_inside(const Ray<T>& r, const Polygon<T>& poly, rayproof::Edges edges = rayproof::Edges::half_open)
 {
     const ExactRayPlane k(r, poly.plane);
     const int kk = dominant_axis(kept(poly.plane).normal);
     const int ix = kk == 0 ? 1 : 0, iy = kk == 2 ? 1 : 2;
     const X qx = k.q_times_m(ix), qy = k.q_times_m(iy);
     const std::size_t n = poly.vertices.size();
+    if (edges == rayproof::Edges::closed) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3<T>& a = poly.vertices[i];
+            const Vec3<T>& b = poly.vertices[(i + 1) % n];
+            const X ax{static_cast<double>(a[ix])}, ay{static_cast<double>(a[iy])};
+            const X bx{static_cast<double>(b[ix])}, by{static_cast<double>(b[iy])};
+            const int pax = (k.den * ax - qx).sign() * k.side, pbx = (k.den * bx - qx).sign() * k.side;
+            const int pay = (k.den * ay - qy).sign() * k.side, pby = (k.den * by - qy).sign() * k.side;
+            const bool in_extent = pax * pbx <= 0 && pay * pby <= 0; // min <= q <= max per axis
+            const X orient_m = (bx - ax) * (qy - k.den * ay) - (by - ay) * (qx - k.den * ax);
+            if (in_extent && orient_m.sign() == 0) return true;
+        }
+    }
     bool inside = false;
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3<T>& a = poly.vertices[i];
@@ -177,9 +194,10 @@ bool reference_polygon_valid(const Polygon<T>& p)
 
 /// The exact polygon decision (reference).
 template <class T>
-bool reference_polygon_hit(const Ray<T>& r, const Polygon<T>& p, Faces faces = Faces::both)
+bool reference_polygon_hit(const Ray<T>& r, const Polygon<T>& p, Faces faces = Faces::both,
+                           rayproof::Edges edges = rayproof::Edges::half_open)
 {
-    return reference_polygon_valid(p) && reference_plane_hit(r, p.plane, faces) && reference_inside(r, p);
+    return reference_polygon_valid(p) && reference_plane_hit(r, p.plane, faces) && reference_inside(r, p, edges);
 }
 
 /// Exact sign of t_a - t_b for the ray against two planes (both hit).

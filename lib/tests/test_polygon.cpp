@@ -1,6 +1,7 @@
 // lib/tests/test_polygon.cpp — ray–polygon methods: Newell planes, convex and concave polygons
 // (square, L, star, 144-vertex comb) in every dominant-axis projection, orientation independence,
-// degenerate polygons, and the half-open edge rule on shared edges and vertices.
+// degenerate polygons, the half-open edge rule on shared edges and vertices, and the closed
+// edge option (Edges::closed).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -281,17 +282,26 @@ TEMPLATE_TEST_CASE("polygon: shared edges and vertices are hit exactly once", "[
                             const double s = di % 2 ? 1 : -1;
                             r = ray(point3<T>(k, q.first, q.second, -10 * s), axis<T>(k, s * (di + 1)));
                         }
-                        int certified_hits = 0;
+                        int certified_hits = 0, closed_hits = 0;
+                        const gm::Certified closed{Faces::both, Edges::closed};
                         for (const Polygon<T>& p : polys) {
                             const bool ref = reference_polygon_hit(r, p);
                             const bool c = rayproof::occluded(r, p, gm::certified);
                             CHECK(c == ref);
                             CHECK(rayproof::intersect(r, p, gm::certified).has_value() == c);
                             certified_hits += c;
+                            // Closed edges: every tile containing the point, the half-open one among them.
+                            const bool ref_closed = reference_polygon_hit(r, p, Faces::both, Edges::closed);
+                            const bool cc = rayproof::occluded(r, p, closed);
+                            CHECK(cc == ref_closed);
+                            CHECK(rayproof::intersect(r, p, closed).has_value() == cc);
+                            CHECK((!c || cc));
+                            closed_hits += cc;
                         }
                         INFO("k " << k << " variant " << variant << " probe " << q.first << "," << q.second << " "
                                   << describe(r));
                         CHECK(certified_hits == 1);
+                        CHECK(closed_hits >= 1);
                     }
                 }
             }
@@ -359,6 +369,166 @@ TEMPLATE_TEST_CASE("polygon: certified equals the exact reference near edges and
     }
     INFO("projected method (no claim) misclassified " << projected_wrong << " of " << cases << " near-edge cases");
     CHECK(hits > cases / 5);
+}
+
+TEMPLATE_TEST_CASE("polygon: closed edges contain edges and vertices", "[polygon][edge-rule]", float, double)
+{
+    using T = TestType;
+    // The unit square in each projection, on an axis plane (oblique rays, t = 1 exactly) and on a
+    // tilted plane (rays along the dominant axis): every value below is exact in T, so the
+    // projected method computes the hit point exactly and must agree with the exact answer too.
+    const gm::Certified c_closed{Faces::both, Edges::closed}, c_half{Faces::both, Edges::half_open};
+    const gm::Projected p_closed{Faces::both, Edges::closed};
+    struct Probe {
+        double x, y;
+        bool half_open, closed;
+    };
+    const Probe probes[] = {
+        {0.5, 0.5, true, true},   {0.25, 0.75, true, true},  // interior
+        {0, 0.5, true, true},     {0.5, 0, true, true},       // left, bottom edges
+        {1, 0.5, false, true},    {0.5, 1, false, true},      // right, top edges
+        {0, 0, true, true},       {1, 0, false, true},        // vertices
+        {1, 1, false, true},      {0, 1, false, true},
+        {1.5, 0.5, false, false}, {0.5, -0.25, false, false}, // outside
+        {1, 1.25, false, false},  {-0.125, 0, false, false},  // on an edge's line, beyond its extent
+        {1.25, 1.25, false, false},
+    };
+    const T u = std::numeric_limits<T>::epsilon();
+    for (int k = 0; k < 3; ++k) {
+        for (int variant = 0; variant < 2; ++variant) {
+            Plane<T> pl{axis<T>(k, 1), T(-1)};
+            if (variant == 1) {
+                pl.normal[k == 0 ? 1 : 0] = T(0.375);
+                pl.normal[k == 2 ? 1 : 2] = T(-0.625);
+                pl.d = T(0.8125);
+            }
+            const Polygon<T> sq{pl, embed<T>(square2(0, 0, 1, 1), k, 1)};
+            REQUIRE(dominant_axis(sq.plane.normal) == k);
+            auto probe_ray = [&](double x, double y) {
+                if (variant == 0) {
+                    const Vec3<T> d = point3<T>(k, 0.25, -0.5, -1);
+                    return ray(point3<T>(k, x, y, 1) - d, d);
+                }
+                return ray(point3<T>(k, x, y, 10), axis<T>(k, -2));
+            };
+            for (const Probe& pr : probes) {
+                const auto r = probe_ray(pr.x, pr.y);
+                INFO("k " << k << " variant " << variant << " probe " << pr.x << "," << pr.y);
+                REQUIRE(reference_polygon_hit(r, sq, Faces::both, Edges::closed) == pr.closed);
+                REQUIRE(reference_polygon_hit(r, sq) == pr.half_open);
+                CHECK(rayproof::occluded(r, sq, c_half) == pr.half_open);
+                CHECK(rayproof::occluded(r, sq) == pr.half_open); // the default is half-open
+                const auto h = rayproof::intersect(r, sq, c_closed);
+                CHECK(h.has_value() == pr.closed);
+                CHECK(rayproof::occluded(r, sq, c_closed) == pr.closed);
+                if (h) {
+                    CHECK(encloses_plane_t(r, sq.plane, h->t, h->t_error));
+                    if (variant == 0) CHECK(h->t == T(1));
+                }
+                CHECK(rayproof::occluded(r, sq, p_closed) == pr.closed);
+                CHECK(rayproof::intersect(r, sq, p_closed).has_value() == pr.closed);
+                CHECK(rayproof::occluded(r, sq, gm::Certified{Faces::front, Edges::closed}) ==
+                      (pr.closed && exact_dot_sign(sq.plane.normal, r.direction) < 0));
+            }
+            // One ulp outside the right and top edges and beyond the corner (1, 1): outside.
+            for (const auto& [x, y] : {P2{1 + 2 * double(u), 0.5}, P2{0.5, 1 + 2 * double(u)}, P2{1 + 2 * double(u), 1},
+                                       P2{-double(u) / 4, 0.5}}) {
+                const auto r = probe_ray(x, y);
+                INFO("k " << k << " variant " << variant << " probe " << x << "," << y);
+                REQUIRE_FALSE(reference_polygon_hit(r, sq, Faces::both, Edges::closed));
+                CHECK_FALSE(rayproof::occluded(r, sq, c_closed));
+            }
+        }
+    }
+    // Zero-area polygons (collinear vertices, a valid plane): no interior, so never hit half-open;
+    // closed, exactly their edge segments.
+    const Plane<T> z0{v3<T>(0, 0, 1), T(0)};
+    const Polygon<T> flat{z0, {v3<T>(0, 0, 0), v3<T>(0.5, 0.5, 0), v3<T>(1, 1, 0)}};
+    const Polygon<T> dup{z0, {v3<T>(0.25, 0.5, 0), v3<T>(0.25, 0.5, 0), v3<T>(0.25, 0.5, 0)}};
+    for (double s : {-0.25, 0.0, 0.25, 0.5, 1.0, 1.25}) {
+        const auto rr = ray(v3<T>(s, s, -1), v3<T>(0, 0, 1));
+        const bool on = s >= 0 && s <= 1;
+        CHECK_FALSE(rayproof::occluded(rr, flat, gm::certified));
+        CHECK(rayproof::occluded(rr, flat, c_closed) == on);
+        CHECK(reference_polygon_hit(rr, flat, Faces::both, Edges::closed) == on);
+        CHECK(rayproof::occluded(rr, flat, p_closed) == on);
+        const auto off = ray(v3<T>(s, s + 0.125, -1), v3<T>(0, 0, 1));
+        CHECK_FALSE(rayproof::occluded(off, flat, c_closed));
+    }
+    CHECK(rayproof::occluded(ray(v3<T>(0.25, 0.5, -1), v3<T>(0, 0, 1)), dup, c_closed));
+    CHECK_FALSE(rayproof::occluded(ray(v3<T>(0.25, 0.5, -1), v3<T>(0, 0, 1)), dup, gm::certified));
+    CHECK_FALSE(rayproof::occluded(ray(v3<T>(0.25, 0.625, -1), v3<T>(0, 0, 1)), dup, c_closed));
+}
+
+TEMPLATE_TEST_CASE("polygon: closed edges equal the exact reference near edges and vertices", "[polygon][random]",
+                   float, double)
+{
+    using T = TestType;
+    const std::uint64_t seed = test_seed();
+    CAPTURE(seed);
+    Rng rng(seed, 204);
+    const std::vector<std::vector<P2>> shapes = {square2(-1, -1, 2, 1), ell2(), star2(), comb2(36)};
+    long cases = 0, boundary = 0, projected_wrong = 0, projected_boundary_missed = 0;
+    for (int round = 0; round < 4; ++round) {
+        for (int k = 0; k < 3; ++k) {
+            for (const auto& pts : shapes) {
+                const double scale = std::pow(10.0, rng.uniform(-3, 4));
+                std::vector<P2> scaled;
+                for (const P2& p : pts) scaled.push_back({p.first * scale, p.second * scale});
+                const Polygon<T> poly = in_plane<T>(scaled, k, rng.uniform(-2, 2) * scale, rng.uniform(-0.7, 0.7),
+                                                    rng.uniform(-0.7, 0.7));
+                const std::size_t n = poly.vertices.size();
+                const int ix = k == 0 ? 1 : 0, iy = k == 2 ? 1 : 2;
+                for (int i = 0; i < 100; ++i) {
+                    // A vertex, an edge point (exactly on the boundary only by luck of rounding:
+                    // then the ray is aimed along the dominant axis, which keeps the projection),
+                    // or either nudged by up to ~1e-6 of the scale.
+                    const std::size_t a = rng.below(n), b = (a + 1) % n;
+                    const double l = rng.coin() ? 0.0 : rng.uniform();
+                    double x = double(poly.vertices[a][ix]) +
+                               l * (double(poly.vertices[b][ix]) - double(poly.vertices[a][ix]));
+                    double y = double(poly.vertices[a][iy]) +
+                               l * (double(poly.vertices[b][iy]) - double(poly.vertices[a][iy]));
+                    if (rng.coin()) {
+                        x += scale * std::pow(10.0, rng.uniform(-12, -6)) * (rng.coin() ? 1 : -1);
+                        y += scale * std::pow(10.0, rng.uniform(-12, -6)) * (rng.coin() ? 1 : -1);
+                    }
+                    const bool along_axis = rng.coin();
+                    Vec3<double> dir = along_axis ? Vec3<double>(axis<double>(k, rng.coin() ? 1 : -1)) : rng.unit_vector();
+                    Ray<T> r = aimed(poly, x, y, dir, scale * std::pow(10.0, rng.uniform(-2, 2)));
+                    if (along_axis) { // exactly through (x, y) rounded to T
+                        r.origin[ix] = T(x);
+                        r.origin[iy] = T(y);
+                    }
+                    if (rng.below(4) == 0) r.direction *= T(std::pow(2.0, rng.integer(-20, 20)));
+                    if (r.direction == Vec3<T>(0, 0, 0)) continue;
+                    const Faces faces = rng.coin() ? Faces::both : Faces::front;
+                    const bool ref = reference_polygon_hit(r, poly, faces, Edges::closed);
+                    const bool ref_half = reference_polygon_hit(r, poly, faces);
+                    const gm::Certified m{faces, Edges::closed};
+                    const auto h = rayproof::intersect(r, poly, m);
+                    INFO(describe(r) << " k " << k << " n " << n);
+                    REQUIRE(h.has_value() == ref);
+                    CHECK(rayproof::occluded(r, poly, m) == ref);
+                    CHECK((!ref_half || ref)); // closed contains half-open
+                    const gm::Projected mp{faces, Edges::closed};
+                    const bool proj = rayproof::occluded(r, poly, mp);
+                    CHECK(rayproof::intersect(r, poly, mp).has_value() == proj);
+                    projected_wrong += proj != ref;
+                    ++cases;
+                    if (ref && !ref_half) {
+                        ++boundary;
+                        projected_boundary_missed += !proj;
+                    }
+                    if (h) CHECK(encloses_plane_t(r, poly.plane, h->t, h->t_error));
+                }
+            }
+        }
+    }
+    WARN("closed edges, projected method (no claim): " << projected_wrong << " of " << cases
+                                                       << " near-edge cases misclassified; " << projected_boundary_missed
+                                                       << " of " << boundary << " exact boundary hits missed");
+    CHECK(boundary > cases / 40);
 }
 
 TEMPLATE_TEST_CASE("polygon: certified equals the exact reference on random polygons", "[polygon][random]", float,

@@ -51,11 +51,11 @@ Polyhedron<T> octahedron(double s)
 // The reference: the valid face with the exactly smallest t among the exact polygon hits, ties to
 // the lowest index.
 template <class T>
-std::optional<std::uint32_t> reference_face(const Ray<T>& r, const Polyhedron<T>& p, Faces faces)
+std::optional<std::uint32_t> reference_face(const Ray<T>& r, const Polyhedron<T>& p, Faces faces, Edges edges)
 {
     std::optional<std::uint32_t> best;
     for (std::uint32_t i = 0; i < p.faces.size(); ++i) {
-        if (!is_valid(p.faces[i].plane) || !reference_polygon_hit(r, p.faces[i], faces)) continue;
+        if (!is_valid(p.faces[i].plane) || !reference_polygon_hit(r, p.faces[i], faces, edges)) continue;
         if (!best || reference_compare_t(r, p.faces[i].plane, p.faces[*best].plane) < 0) best = i;
     }
     return best;
@@ -63,10 +63,10 @@ std::optional<std::uint32_t> reference_face(const Ray<T>& r, const Polyhedron<T>
 
 // Certified polyhedron hit == reference (face, t enclosure, outward normal, occluded).
 template <class T, class M>
-void check_certified(const Ray<T>& r, const Polyhedron<T>& p, M method, Faces faces)
+void check_certified(const Ray<T>& r, const Polyhedron<T>& p, M method, Faces faces, Edges edges = Edges::closed)
 {
     INFO(describe(r));
-    const auto ref = reference_face(r, p, faces);
+    const auto ref = reference_face(r, p, faces, edges);
     const auto h = rayproof::intersect(r, p, method);
     REQUIRE(h.has_value() == ref.has_value());
     CHECK(rayproof::occluded(r, p, method) == h.has_value());
@@ -179,10 +179,11 @@ TEMPLATE_TEST_CASE("polyhedron: rays through edges and vertices follow the exact
                    float, double)
 {
     using T = TestType;
-    // Rays aimed exactly at points of the cube's edges and corners (t = 1 exactly). The half-open
-    // rule decides each face separately (its own projection), so such a ray may hit 2, 1 or 0 of
-    // the incident faces (docs/numerics_planar.md, "polyhedra"): certified must equal the exact
-    // reference and pick the lowest index among equal t.
+    // Rays aimed exactly at points of the cube's edges and corners (t = 1 exactly). The default
+    // closed faces contain their edges and corners, so every such ray hits (each incident face at
+    // t = 1, the lowest index wins). The half-open rule decides each face separately (its own
+    // projection), so such a ray may hit 2, 1 or 0 of the incident faces (docs/numerics_planar.md,
+    // "polyhedra"). Either way certified must equal the exact reference.
     const auto c = cube<T>(0, 1);
     const double vals[] = {0, 0.5, 1};
     for (double x : vals)
@@ -195,6 +196,12 @@ TEMPLATE_TEST_CASE("polyhedron: rays through edges and vertices follow the exact
                     const auto r = ray(Vec3<T>(Vec3<double>(x, y, z) - d), Vec3<T>(d));
                     check_certified(r, c, hm::lecture, Faces::front);
                     check_certified(r, c, hm::Lecture<>{Faces::both}, Faces::both);
+                    check_certified(r, c, hm::Lecture<>{Faces::front, {}, Edges::half_open}, Faces::front,
+                                    Edges::half_open);
+                    check_certified(r, c, hm::Lecture<>{Faces::both, {}, Edges::half_open}, Faces::both,
+                                    Edges::half_open);
+                    // Closed faces: the aimed point is on the boundary at t = 1, so both faces options hit.
+                    CHECK(rayproof::intersect(r, c, hm::Lecture<>{Faces::both}).has_value());
                 }
             }
 }

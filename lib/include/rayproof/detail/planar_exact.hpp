@@ -6,6 +6,7 @@
 // Nothing is divided: with s = sign(M) (non-zero for a hit),
 //   t > t_min   <=>  s·(N - t_min M) > 0,        t <= t_max  <=>  s·(t_max M - N) >= 0,
 //   v_y > q_y   <=>  s·Y_v > 0,                  Y_v = M (v_y - e_y) - N d_y  (= M (v_y - q_y)),
+//   (and sign(v_y - q_y) = s·sign(Y_v): the closed edge rule's extent test),
 //   orient(a, b, q) = (b_x - a_x)(q_y - a_y) - (b_y - a_y)(q_x - a_x)  has the sign of  s·E_ab,
 //   E_ab = X_a (b_y - a_y) - Y_a (b_x - a_x),    X_a = M (a_x - e_x) - N d_x  (E_ab = M·orient).
 // ExactFloat allocates beyond 512-bit magnitudes, so these routines may throw std::bad_alloc;
@@ -71,7 +72,14 @@ public:
     /// Whether v_y > q_y for the exact hit point's coordinate `axis` (M != 0 required).
     bool above(double v_y, int axis)
     {
-        return side() * y_term(v_y, axis).sign() > 0;
+        return position(v_y, axis) > 0;
+    }
+
+    /// Exact sign of v - q_axis for the exact hit point's coordinate `axis` (M != 0 required):
+    /// sign(M (v - q_axis)) · sign(M).
+    int position(double v, int axis)
+    {
+        return side() * y_term(v, axis).sign();
     }
 
     /// Sign of orient(a, b, q) in the projection (x = axis_x, y = axis_y), q the exact hit point.

@@ -18,24 +18,30 @@ namespace rayproof::polygon_method {
 ///      the exact hit point q = e + (N/M) d in the dominant-axis projection, each inequality
 ///      multiplied through by M with its sign, so every decision is the sign of a polynomial in
 ///      the inputs: a floating-point filter with rigorous bounds first, ExactFloat per vertex or
-///      edge where it cannot decide (Shewchuk, DCG 1997) — detail/planar_crossing.hpp.
+///      edge where it cannot decide (Shewchuk, DCG 1997) — detail/planar_crossing.hpp;
+///   3. with `edges = Edges::closed`, when the crossing count is even: whether q lies on an edge
+///      segment (exact orientation zero and within the segment's extent), decided the same way.
 /// O(n) per ray for n vertices (each vertex and each straddling edge is decided once); convex or
 /// concave, any n. Working precision as plane_method::certified. Derivations:
 /// docs/numerics_planar.md.
 ///
 /// Numerics contract:
 /// - Classification exact for exactly the given values: a hit iff the plane decision is a hit and
-///   the exact hit point is inside by the normative rule. Points on a shared edge or vertex of
-///   polygons tiling a plane (same Plane, so the same projection and hit point) belong to exactly
-///   one of them: no cracks, no double hits. occluded() is exact too.
+///   the exact hit point is inside by the edge rule `edges` (polygon.hpp, Edges). With
+///   Edges::half_open (the default), points on a shared edge or vertex of polygons tiling a plane
+///   (same Plane, so the same projection and hit point) belong to exactly one of them: no cracks,
+///   no double hits. With Edges::closed every boundary point belongs to the polygon (shared
+///   points are hit by each polygon containing them). occluded() is exact too.
 /// - t, Hit::t_error, Hit::normal, u, v as plane_method::certified (t_error <= 2^-45·|t| + the
 ///   rounding to T; normal facing the ray's origin).
 /// - Inputs: invalid ray or plane, fewer than 3 vertices, a non-finite vertex coordinate: miss.
-///   A zero-area projection (e.g. collinear vertices) is never hit. Never a NaN or infinite t.
+///   A zero-area projection (e.g. collinear vertices) has no interior: never hit with
+///   Edges::half_open, only on its edge segments with Edges::closed. Never a NaN or infinite t.
 ///   std::bad_alloc inside ExactFloat (beyond 512-bit magnitudes, memory exhausted): miss.
 struct Certified {
     static constexpr const char* name = "certified";
     Faces faces = Faces::both;
+    Edges edges = Edges::half_open;
 
     template <class T>
     RAYPROOF_INLINE std::optional<Hit<T>> intersect(const Ray<T>& ray, const Polygon<T>& poly) const noexcept
@@ -63,8 +69,8 @@ private:
                 // Step 1: the exact plane decision; t refined when loose (the hit point needs it).
                 const detail::PlaneDecision<W> d = detail::decide_plane<W>(ray, plane, faces, use_filter, true, x);
                 if (!d.hit) return std::nullopt;
-                // Step 2: the exact crossing test; validity of the vertices on the hit path only.
-                if (!detail::certified_inside(ray, plane, poly.vertices, d.t, x) || !is_valid(poly))
+                // Steps 2-3: the exact crossing (and boundary) test; vertex validity on the hit path only.
+                if (!detail::certified_inside(ray, plane, poly.vertices, d.t, x, edges) || !is_valid(poly))
                     return std::nullopt;
                 if (!want_hit) return Hit<T>{};
                 return detail::planar_hit(ray, plane, d);

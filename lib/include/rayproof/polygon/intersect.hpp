@@ -1,5 +1,6 @@
 // rayproof/polygon/intersect.hpp — intersect() and occluded() for polygons, one pair of entry
-// points for every method (the method is a tag argument, optionally carrying a Faces option).
+// points for every method (the method is a tag argument, optionally carrying Faces and Edges
+// options).
 #pragma once
 
 #include <optional>
@@ -16,7 +17,8 @@ using Default = Certified;
 } // namespace polygon_method
 
 /// The hit of the ray with the polygon in (t_min, t_max], by the given method (see each method's
-/// numerics contract; e.g. polygon_method::Certified{Faces::front} for front faces only).
+/// numerics contract; e.g. polygon_method::Certified{Faces::front} for front faces only,
+/// polygon_method::Certified{Faces::both, Edges::closed} for a closed polygon, edges included).
 /// Hit::primitive is no_primitive; Hit::normal faces the ray's origin.
 template <class T, class Method = polygon_method::Default>
 RAYPROOF_INLINE std::optional<Hit<T>> intersect(const Ray<T>& ray, const Polygon<T>& polygon,

@@ -21,6 +21,17 @@ struct Polygon {
     std::vector<Vec3<T>> vertices;
 };
 
+/// Which boundary points of a polygon count as inside (docs/numerics_planar.md, "edge rules"):
+/// - half_open: the normative crossing rule of context.md alone (W. R. Franklin's pnpoly): every
+///   point of an edge or vertex shared by polygons tiling one plane belongs to exactly one of them
+///   (no cracks, no double hits). The default of every polygon method.
+/// - closed: the crossing rule OR the point lies on the boundary, i.e. on some edge segment (a, b)
+///   of the projection: orient(a, b, q) = 0 exactly and min(a, b) <= q <= max(a, b) in both
+///   coordinates (a degenerate edge a = b contains only a). Edges and vertices belong to every
+///   polygon containing them (shared points may be hit twice). The default of the polyhedron
+///   procedure, whose faces lie in different planes with different projections.
+enum class Edges : unsigned char { half_open, closed };
+
 /// The projection of the normative edge rule: drop the dominant axis k of the normal (largest
 /// |n_k|, ties to the lowest index); the 2D coordinates are the remaining axes in increasing index
 /// order, x = axis x, y = axis y (k = 0: (y, z); k = 1: (x, z); k = 2: (x, y)).

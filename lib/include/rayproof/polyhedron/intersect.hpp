@@ -12,7 +12,7 @@
 namespace rayproof {
 
 namespace polyhedron_method {
-/// The shipped default: the lecture's procedure, front faces, certified polygons.
+/// The shipped default: the lecture's procedure, front faces, certified closed polygons.
 using Default = Lecture<polygon_method::Certified>;
 inline constexpr Lecture<polygon_method::Certified> lecture{};
 inline constexpr Lecture<polygon_method::Certified> lecture_certified{};
@@ -25,7 +25,8 @@ struct is_polyhedron_lecture : std::false_type {};
 template <class P>
 struct is_polyhedron_lecture<polyhedron_method::Lecture<P>> : std::true_type {};
 
-/// A polyhedron method as given, or a polygon method m as Lecture<M>{Faces::front, m}.
+/// A polyhedron method as given, or a polygon method m as Lecture<M>{Faces::front, m} (closed
+/// edges: m's own Faces and Edges options are not used).
 template <class M>
 constexpr auto as_polyhedron_method(const M& m) noexcept
 {
@@ -40,7 +41,9 @@ constexpr auto as_polyhedron_method(const M& m) noexcept
 /// (polyhedron_method::Lecture). `method` is a Lecture<PolygonMethod> — e.g.
 /// polyhedron_method::Lecture<polygon_method::Projected>{Faces::both} — or simply a polygon
 /// method (polygon_method::certified, polygon_method::projected), meaning Lecture with that
-/// polygon method and Faces::front (the polygon method's own Faces option is not used).
+/// polygon method, Faces::front and Edges::closed (the polygon method's own Faces and Edges
+/// options are not used). Half-open faces: e.g.
+/// polyhedron_method::Lecture<>{Faces::front, {}, Edges::half_open}.
 /// Hit::primitive = the face index.
 template <class T, class Method = polyhedron_method::Default>
 inline std::optional<Hit<T>> intersect(const Ray<T>& ray, const Polyhedron<T>& polyhedron,

@@ -53,27 +53,40 @@ namespace polyhedron_method {
 ///   2. "locate front faces d·n < 0" (faces = Faces::front, the default; Faces::both also
 ///      reports back faces, i.e. exit hits);
 ///   3. "solve plane equation" and 4. "perform inside–outside test": the polygon method
-///      `polygon` (its own Faces option is replaced by this method's `faces`);
+///      `polygon`, its own Faces and Edges options replaced by this method's `faces` and `edges`
+///      (default Edges::closed: every face contains its edges and vertices);
 ///   5. "smallest t to inside point is first intersection point": the face with the smallest t;
 ///      Hit::primitive = its index in `faces`.
 /// For a closed B-rep with outward normals the front faces are exactly the entry faces, so a ray
 /// starting inside the solid sees no front face ahead of it (convex solid) and misses with
 /// Faces::front, as the lecture's procedure implies; Faces::both then reports the exit face.
+/// Why closed faces: the half-open rule is crack-free only among polygons sharing one plane (one
+/// projection). Faces of a B-rep meet at an angle, each projected along its own dominant axis, so
+/// a point of a shared edge can fall on the excluded boundary of both faces (the cube [0,1]^3: a
+/// ray from (2, 2, 0.5) toward the edge x = y = 1 would miss). Closed faces report such a ray on
+/// every incident face at the same t; the lowest index wins.
 ///
 /// Numerics contract: that of the polygon method for each face. With a certified polygon method
 /// (proven t_error), the winning face is the one with the exactly smallest t (overlapping
 /// enclosures are ordered exactly), ties to the lowest face index; so the classification and the
-/// winner are exact, and t, t_error are those of the winning face's certified hit. With a
-/// floating-point polygon method nothing is claimed (computed t compared, ties to the lowest
-/// index). The bounding-sphere step never loses a hit (its own contract). Hit::normal = the unit
-/// normal of the winning face's plane as given (outward for a correctly oriented B-rep; for an
-/// exit hit under Faces::both it points along the ray). u, v = NaN.
+/// winner are exact, and t, t_error are those of the winning face's certified hit.
+/// Certified faces with Edges::closed are watertight: a ray whose exact segment (t_min, t_max]
+/// enters the solid through its boundary (edges and vertices included) hits — for a B-rep whose
+/// exact face regions (each face's rounded plane and projected vertices, polygon.hpp) close up,
+/// e.g. one whose vertices lie exactly on their faces' planes; a ray touching the boundary
+/// without entering (grazing an edge or vertex) may hit too. With a floating-point polygon method
+/// nothing is claimed (computed t compared, ties to the lowest index; rays through edges and
+/// vertices miss often, measured in test_polyhedron.cpp). The bounding-sphere step never loses a
+/// hit (its own contract). Hit::normal = the unit normal of the winning face's plane as given
+/// (outward for a correctly oriented B-rep; for an exit hit under Faces::both it points along
+/// the ray). u, v = NaN.
 /// Inputs: invalid ray: miss; invalid faces are never hit; no faces: miss.
 template <class PolygonMethod = polygon_method::Certified>
 struct Lecture {
     static constexpr const char* name = "lecture";
     Faces faces = Faces::front;
     PolygonMethod polygon{};
+    Edges edges = Edges::closed;
 
     template <class T>
     std::optional<Hit<T>> intersect(const Ray<T>& ray, const Polyhedron<T>& p) const noexcept
@@ -112,6 +125,7 @@ private:
     {
         PolygonMethod m = polygon;
         m.faces = faces;
+        m.edges = edges;
         return m;
     }
 
