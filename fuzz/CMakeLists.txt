@@ -50,3 +50,9 @@ rayproof_add_fuzzer(fuzz_sphere
     SOURCES sphere_fuzz.cpp
     LIBS rayproof::rayproof rayproof::oracle
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/sphere" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/sphere")
+
+# The mesh file readers (tools/meshio): malformed input only ever throws MeshError.
+rayproof_add_fuzzer(fuzz_mesh_reader
+    SOURCES mesh_reader_fuzz.cpp
+    LIBS rayproof::meshio
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/mesh" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/mesh")
