@@ -306,6 +306,12 @@ public:
         out.u = ExactRoot(detail::to_gmpq(x.w[1]) / s);
         out.v = ExactRoot(detail::to_gmpq(x.w[2]) / s);
         out.front_face = detail::ring_sign(x.s) < 0;
+        // The local crossing degree over every triangle met at t (the contact point's star).
+        for (std::uint32_t id : out.hits_at_t) {
+            const double* w[3];
+            for (int j = 0; j < 3; ++j) w[j] = &m.xyz[3 * std::size_t(m.tri[3 * std::size_t(id) + j])];
+            out.degree += detail::perturbed_crossing(e_, d_, w[0], w[1], w[2]);
+        }
         return out;
     }
 

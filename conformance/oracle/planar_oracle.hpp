@@ -246,6 +246,11 @@ struct MeshAnswer {
     /// The segment (t_min', t_max'] meets the closed surface (the union of the hittable closed
     /// triangles), including edge-on contacts within a triangle's plane; true whenever index >= 0.
     bool crosses = false;
+    /// The local crossing degree at the closest contact (hits): the winding number of the
+    /// surface around the ray there, Σ over hits_at_t of detail::perturbed_crossing (exact,
+    /// Simulation of Simplicity). Non-zero: the ray passes through the surface at t (a miss there
+    /// is a hole); 0: it only touches it (a silhouette edge or vertex seen from outside).
+    int degree = 0;
 };
 
 /// The closest triangle hit (triangle semantics of solve_triangle per triangle) in (t_min', t_max']

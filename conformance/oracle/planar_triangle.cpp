@@ -62,6 +62,36 @@ int TriangleExact::compare_t(double x) const
     return ring_sign(t_num - Ring(x) * s) * ring_sign(s);
 }
 
+int perturbed_crossing(const double e[3], const double d[3], const double* a, const double* b, const double* c)
+{
+    // Three generic, linearly independent directions (dyadic, so exact as doubles).
+    static constexpr double w[3][3] = {{0x1.3c6ef372fe94fp-1, -0x1.9e3779b97f4a8p-2, 0x1.bb67ae8584caap-3},
+                                       {-0x1.7d4e5f6a1b2c3p-3, 0x1.2f1e0d9c8b7a6p-1, 0x1.5a4b3c2d1e0f1p-2},
+                                       {0x1.0e1d2c3b4a596p-2, 0x1.6f5e4d3c2b1a0p-3, -0x1.4c3b2a1908f7ep-1}};
+    const TriangleExact x(e, d, a, b, c);
+    const int s = ring_sign(x.s);
+    if (s == 0) return 0; // edge-on or degenerate: no interior seen along d
+    const double* v[3] = {a, b, c};
+    int side[3];
+    for (int i = 0; i < 3; ++i) {
+        side[i] = ring_sign(x.w[i]);
+        if (side[i] != 0) continue;
+        // Edge i runs from v[i+1] to v[i+2] (w0 = d·((b-e)×(c-e))).
+        const double* p = v[(i + 1) % 3];
+        const double* q = v[(i + 2) % 3];
+        Ring edge[3], dw[3];
+        for (int k = 0; k < 3; ++k) edge[k] = Ring(q[k]) - Ring(p[k]);
+        for (int k = 0; k < 3 && side[i] == 0; ++k) {
+            // -det(d, w_k, edge) = -d·(w_k × edge)
+            const Ring wk[3] = {Ring(w[k][0]), Ring(w[k][1]), Ring(w[k][2])};
+            cross(wk, edge, dw);
+            side[i] = -ring_sign(dot(d, dw));
+        }
+        if (side[i] == 0) return 0; // edge parallel to d: cannot happen with S != 0
+    }
+    return (side[0] == s && side[1] == s && side[2] == s) ? s : 0;
+}
+
 TriangleIntervals::TriangleIntervals(const double e[3], const double d[3], const double* a, const double* b,
                                      const double* c)
 {

@@ -1,4 +1,4 @@
-// conformance/runner/contracts.hpp — the declared numerics contract of every ray–sphere method,
+// conformance/runner/contracts.hpp — the declared numerics contract of every method,
 // as checks over the measured rows. docs/conformance.md states the same contracts in prose;
 // keep the two in step.
 #pragma once
@@ -18,7 +18,7 @@ struct ContractCheck {
 };
 
 /// Evaluates every declared contract (and the harness sanity expectations) over the rows.
-std::vector<ContractCheck> check_sphere_contracts(const Results& results);
+std::vector<ContractCheck> check_contracts(const Results& results);
 
 /// True when every check passed.
 bool all_passed(const std::vector<ContractCheck>& checks);

@@ -1,4 +1,4 @@
-// conformance/runner/main.cpp — rayproof-conformance: run the ray–sphere conformance suite,
+// conformance/runner/main.cpp — rayproof-conformance: run the conformance suite (spheres, planar shapes, meshes),
 // print the table, write JSON/CSV, and fail (exit 1) when a method breaks its declared contract.
 #include <filesystem>
 #include <iostream>
@@ -6,18 +6,22 @@
 
 #include <CLI/CLI.hpp>
 
+#include "conformance_paths.hpp"
 #include "contracts.hpp"
 #include "output.hpp"
+#include "planar_conformance.hpp"
 #include "sphere_conformance.hpp"
 
 int main(int argc, char** argv)
 {
     using namespace rayproof::conformance;
-    CLI::App app{"rayproof-conformance: every ray-sphere method against the exact CGAL oracle"};
+    CLI::App app{"rayproof-conformance: every method against the exact CGAL oracle"};
     Options o;
     std::string out_dir;
     std::string levels = "1-5";
     bool no_check = false, quiet = false;
+    std::string mesh_dir = rayproof::conformance::paths::cgal_mesh_dir;
+    std::vector<std::string> mesh_names = default_mesh_names();
     app.add_option("--seed", o.seed, "Seed of every case family")->capture_default_str();
     app.add_option("--scale", o.scale, "Case-count multiplier (1 = the full report)")->capture_default_str();
     app.add_option("--flake-width", o.flake_width, "Primary rays per side for the flake family")->capture_default_str();
@@ -26,10 +30,13 @@ int main(int argc, char** argv)
     app.add_option("--image-level", o.image_level, "Sphereflake level of the error image")->capture_default_str();
     app.add_option("--threads", o.threads, "Worker threads for the oracle passes")->capture_default_str();
     app.add_option("--min-time", o.min_timing_seconds, "Minimum seconds per timing loop")->capture_default_str();
-    app.add_option("--families", o.families, "Only these families (far_tiny grazing surface random degenerate flake flake_L<n>)")
+    app.add_option("--families", o.families, "Only these families (far_tiny grazing surface random degenerate flake flake_L<n> plane polygon triangle box mesh)")
         ->delimiter(',');
     app.add_option("--methods", o.methods, "Only these methods")->delimiter(',');
     app.add_option("--out", out_dir, "Directory for conformance.json/.csv, contract.json, stability.csv, error images");
+    app.add_option("--mesh-dir", mesh_dir, "Directory of the closed meshes for the watertightness families")
+        ->capture_default_str();
+    app.add_option("--meshes", mesh_names, "Mesh names (files NAME.off|ply|obj|stl in --mesh-dir)")->delimiter(',');
     app.add_flag("--no-check", no_check, "Report only; exit 0 even if a contract is broken");
     app.add_flag("--quiet", quiet, "No progress on stderr");
     CLI11_PARSE(app, argc, argv);
@@ -43,8 +50,15 @@ int main(int argc, char** argv)
         return 2;
     }
     try {
-        const Results res = run_sphere_conformance(o);
-        const auto checks = check_sphere_contracts(res);
+        Results res = run_sphere_conformance(o);
+        std::vector<std::string> skipped;
+        const auto meshes = load_closed_meshes(mesh_dir, mesh_names, skipped);
+        if (!skipped.empty()) { // a named mesh that cannot be used is an error, never a silent skip
+            for (const auto& sk : skipped) std::cerr << "rayproof-conformance: mesh " << sk << "\n";
+            return 2;
+        }
+        run_planar_conformance(o, meshes, res);
+        const auto checks = check_contracts(res);
         print_table(std::cout, res);
         std::cout << "\n";
         print_contracts(std::cout, checks);

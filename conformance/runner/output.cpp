@@ -118,6 +118,10 @@ void write_contract_json(const std::string& path, const Results& results, const 
         r["exact_ties"] = d.exact_ties;
         r["occluded_mismatch"] = d.occluded_mismatch;
         r["loose_bounds"] = d.loose_bounds;
+        r["duplicate_hits"] = d.duplicate_hits;
+        r["excluded_edge_on"] = d.excluded_edge_on;
+        r["holes"] = d.holes;
+        r["touch_misses"] = d.touch_misses;
         r["max_bound_ulps"] = d.max_bound_ulps;
         j["rows"].push_back(r);
     }

@@ -25,6 +25,12 @@ struct Diagnostics {
     std::uint64_t exact_ties = 0;       // family a: method chose another sphere with an exactly equal root
     std::uint64_t occluded_mismatch = 0; // occluded() disagreed with intersect().has_value()
     std::uint64_t loose_bounds = 0;      // t_error > 2^-45·|t| + 1 ULP of T (certified's accuracy claim)
+    std::uint64_t duplicate_hits = 0;    // mesh families: rays with several triangles at the method's closest t
+    std::uint64_t excluded_edge_on = 0;  // mesh families: exact contact only edge-on (not counted as holes)
+    std::uint64_t holes = 0;             // mesh families: no hit although the ray passes through the surface
+                                         // at its closest exact contact (oracle degree != 0)
+    std::uint64_t touch_misses = 0;      // mesh families: no hit, the closest exact contact only touches
+                                         // (degree 0: silhouette edge or vertex); false misses, not holes
     double max_bound_ulps = 0;          // largest t_error, in ULPs of the exact root
 };
 

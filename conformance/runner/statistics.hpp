@@ -48,6 +48,10 @@ inline void merge(Row& a, const Row& b)
     d.exact_ties += e.exact_ties;
     d.occluded_mismatch += e.occluded_mismatch;
     d.loose_bounds += e.loose_bounds;
+    d.duplicate_hits += e.duplicate_hits;
+    d.excluded_edge_on += e.excluded_edge_on;
+    d.holes += e.holes;
+    d.touch_misses += e.touch_misses;
     d.max_bound_ulps = std::max(d.max_bound_ulps, e.max_bound_ulps);
 }
 

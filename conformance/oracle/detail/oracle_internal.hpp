@@ -290,6 +290,19 @@ struct TriangleExact {
     int compare_t(double x) const;
 };
 
+/// The contribution of triangle (a, b, c) to the local crossing degree of a surface at a point
+/// the ray meets: the orientation sign (sign S, -1 for a front face d·N < 0) if a symbolically
+/// perturbed copy of the ray — origin e + εw_1 + ε²w_2 + ε³w_3 for ε -> 0+, fixed generic w_k
+/// (Edelsbrunner & Mücke, "Simulation of Simplicity", ACM TOG 1990) — meets the triangle's
+/// interior, else 0. Each edge function under the perturbation is w_i - Σ ε^k det(d, w_k, edge_i)
+/// (the perturbation is linear: δ×δ = 0), so its sign is the first non-zero coefficient; an edge
+/// parallel to d (all zero) makes the triangle edge-on (S = 0): no contribution. Exact (Ring).
+/// Summed over every triangle containing the contact point this is the winding number of the
+/// surface around the ray there: ±1 where the ray passes through (a face, an edge between two
+/// consistently seen faces, a vertex whose fan winds once around the ray), 0 where it only
+/// touches (a silhouette edge or vertex seen from outside). Build in a NearestScope.
+int perturbed_crossing(const double e[3], const double d[3], const double* a, const double* b, const double* c);
+
 /// Interval enclosures of the same quantities (construct inside an UpwardScope).
 struct TriangleIntervals {
     I rel[3][3]; // a - e, b - e, c - e

@@ -212,3 +212,32 @@ TEST_CASE("mesh: agrees with the brute-force single-triangle reference", "[plana
     CHECK(ties > 100);
     CHECK(crosses_only > 5);
 }
+
+TEST_CASE("mesh: the crossing degree tells passing through from touching", "[planar][mesh]")
+{
+    // The cube [0, 1]^3 as the convex hull of its corners would not be in general position, so
+    // use the octahedron (±1, 0, 0), (0, ±1, 0), (0, 0, ±1): vertices, edges and faces exactly.
+    const MeshIndex index(convex_hull({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}));
+    auto degree = [&](const Point3& o, const Point3& d) {
+        const MeshAnswer a = solve_mesh(make_ray(o, d), index, f64);
+        REQUIRE(a.verdict == PlanarVerdict::hit);
+        return a.degree;
+    };
+    // Through a face interior, an edge (0.5, 0.5, 0) and a vertex (1, 0, 0) from outside, entering:
+    // the surface winds once around the ray (front faces: -1).
+    CHECK(degree({2, 2, 2}, {-1, -1, -1}) == -1);
+    CHECK(degree({2, 2, 0.5}, {-1.5, -1.5, -0.5}) == -1);
+    CHECK(degree({3, 0.25, 0.125}, {-2, -0.25, -0.125}) == -1);
+    // Leaving through the same kinds of points from inside: +1.
+    CHECK(degree({0, 0, 0}, {1, 1, 1}) == 1);
+    CHECK(degree({0, 0, 0}, {0.5, 0.5, 0}) == 1);
+    CHECK(degree({0, 0, 0}, {1, 0, 0}) == 1);
+    // Touching only: near the edge point (0.5, 0.5, 0) the solid is x + y <= 1 - |z|, which the
+    // line (0.5, 0.5, 0) + s(0.5, -0.5, 1) leaves for every s != 0 (|a + b| < |c|); near the vertex
+    // (1, 0, 0) the line (1, s, s) stays outside (|x| + |y| + |z| = 1 + 2|s|).
+    CHECK(degree({0, 1, -1}, {0.5, -0.5, 1}) == 0);
+    CHECK(degree({1, -1, -1}, {0, 1, 1}) == 0);
+    // Not a silhouette although the ray is in an edge's plane: through the vertex (0, 0, 1) along
+    // -z (the whole fan of 4 front faces winds once).
+    CHECK(degree({0, 0, 3}, {0, 0, -1}) == -1);
+}
