@@ -60,6 +60,7 @@ int main(int argc, char** argv)
         run_planar_conformance(o, meshes, res);
         const auto checks = check_contracts(res);
         print_table(std::cout, res);
+        print_watertightness(std::cout, res);
         std::cout << "\n";
         print_contracts(std::cout, checks);
         std::cout << "seed " << o.seed << ", scale " << o.scale << ", " << res.seconds << " s\n";
@@ -69,6 +70,7 @@ int main(int argc, char** argv)
             write_csv(out_dir + "/conformance.csv", res);
             write_contract_json(out_dir + "/contract.json", res, checks);
             write_stability_csv(out_dir + "/stability.csv", res);
+            write_watertightness_csv(out_dir + "/watertightness.csv", res);
             write_error_images(out_dir, res);
             std::cout << "wrote " << out_dir << "/{conformance.json,conformance.csv,contract.json,stability.csv}\n";
         }

@@ -66,6 +66,68 @@ void print_table(std::ostream& os, const Results& results)
     }
 }
 
+namespace {
+
+struct MeshFamily {
+    std::string mesh, aim;
+};
+
+// "mesh_<name>_<vertex|edge>" -> {name, aim}; nothing for other families.
+bool split_mesh_family(const std::string& f, MeshFamily& out)
+{
+    if (f.rfind("mesh_", 0) != 0) return false;
+    const auto us = f.rfind('_');
+    if (us == std::string::npos || us <= 5) return false;
+    out.mesh = f.substr(5, us - 5);
+    out.aim = f.substr(us + 1);
+    return true;
+}
+
+double per_million(std::uint64_t n, std::uint64_t cases) { return cases ? 1e6 * double(n) / double(cases) : 0.0; }
+
+} // namespace
+
+void print_watertightness(std::ostream& os, const Results& results)
+{
+    char line[256];
+    bool header = false;
+    for (const Row& row : results.rows) {
+        MeshFamily mf;
+        if (!split_mesh_family(row.record.family, mf)) continue;
+        if (!header) {
+            os << "\n== watertightness: rays aimed exactly at vertices and edges of closed meshes ==\n"
+                  "(hole: no hit although the ray passes through the surface; touch: a missed silhouette contact)\n";
+            std::snprintf(line, sizeof line, "%-16s %-7s %-18s %-6s %8s %7s %7s %9s %10s\n", "method", "prec", "mesh",
+                          "aim", "rays", "holes", "touch", "dup_hits", "holes/1e6");
+            os << line;
+            header = true;
+        }
+        const Record& r = row.record;
+        const Diagnostics& d = row.diag;
+        std::snprintf(line, sizeof line, "%-16s %-7s %-18s %-6s %8llu %7llu %7llu %9llu %10s\n", r.method.c_str(),
+                      r.precision.c_str(), mf.mesh.c_str(), mf.aim.c_str(), (unsigned long long)r.cases,
+                      (unsigned long long)d.holes, (unsigned long long)d.touch_misses,
+                      (unsigned long long)d.duplicate_hits, fmt(per_million(d.holes, r.cases)).c_str());
+        os << line;
+    }
+}
+
+void write_watertightness_csv(const std::string& path, const Results& results)
+{
+    auto f = open_out(path);
+    f << "method,precision,mesh,aim,rays,holes,touch_misses,duplicate_hits,excluded_edge_on,false_hits,"
+         "wrong_closest,holes_per_million\n";
+    for (const Row& row : results.rows) {
+        MeshFamily mf;
+        if (!split_mesh_family(row.record.family, mf)) continue;
+        const Record& r = row.record;
+        const Diagnostics& d = row.diag;
+        f << r.method << ',' << r.precision << ',' << mf.mesh << ',' << mf.aim << ',' << r.cases << ',' << d.holes
+          << ',' << d.touch_misses << ',' << d.duplicate_hits << ',' << d.excluded_edge_on << ',' << r.false_hits
+          << ',' << r.wrong_closest << ',' << per_million(d.holes, r.cases) << '\n';
+    }
+}
+
 void print_contracts(std::ostream& os, const std::vector<ContractCheck>& checks)
 {
     std::size_t failed = 0;

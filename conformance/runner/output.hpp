@@ -13,6 +13,9 @@ namespace rayproof::conformance {
 
 /// Fixed-width table of every row, grouped by family.
 void print_table(std::ostream& os, const Results& results);
+/// The watertightness table of the mesh families: holes, touch misses and duplicate hits per
+/// method × precision × mesh × aim (vertex/edge), with holes per million rays.
+void print_watertightness(std::ostream& os, const Results& results);
 /// Failed checks (or a one-line "all N checks passed").
 void print_contracts(std::ostream& os, const std::vector<ContractCheck>& checks);
 
@@ -24,6 +27,9 @@ void write_csv(const std::string& path, const Results& results);
 void write_contract_json(const std::string& path, const Results& results, const std::vector<ContractCheck>& checks);
 /// stability.csv: method,precision,log10_ratio_lo,log10_ratio_hi,cases,misclassified,ulp_median,ulp_p99,ulp_max
 void write_stability_csv(const std::string& path, const Results& results);
+/// watertightness.csv: method,precision,mesh,aim,rays,holes,touch_misses,duplicate_hits,
+/// excluded_edge_on,false_hits,wrong_closest,holes_per_million (mesh families only).
+void write_watertightness_csv(const std::string& path, const Results& results);
 /// error_image_<precision>.csv: x,y,oracle_hit,<method>_code,<method>_ulp,... per pixel.
 void write_error_images(const std::string& dir, const Results& results);
 

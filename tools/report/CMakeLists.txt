@@ -25,6 +25,7 @@ rayproof_harness_options(rayproof-report)
 # The report at a tiny scale, charts included: checks the whole pipeline end to end.
 add_test(NAME report.smoke
   COMMAND rayproof-report --scale 0.003 --flake-width 16 --image-size 24 --levels 1-3 --min-time 0.001
+          --meshes elephant
           --out "${CMAKE_CURRENT_BINARY_DIR}/smoke")
 set_tests_properties(report.smoke PROPERTIES LABELS "report" TIMEOUT 600)
 add_test(NAME report.smoke.outputs

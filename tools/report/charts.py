@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 """Charts of the rayproof report (PNG and SVG), from the data rayproof-report writes.
 
-  charts.py DIR          draw speed_vs_accuracy, stability and error_image into DIR
+  charts.py DIR          draw speed_vs_accuracy, stability, error_image and watertightness into DIR
   charts.py --check DIR  verify DIR holds the report's data and charts (used by CTest)
 
 Inputs in DIR: conformance.json (records: method, precision, family, cases, false_hits,
 false_misses, wrong_closest, ulp_median, ulp_p99, ulp_max, ns_per_test), stability.csv,
-error_image_float.csv (and _double).
+error_image_float.csv (and _double), watertightness.csv.
 """
 import csv
 import json
@@ -29,6 +29,28 @@ MARKERS = {"float": "o", "double": "s"}
 FIELDS = ["method", "precision", "family", "cases", "false_hits", "false_misses",
           "wrong_closest", "ulp_median", "ulp_p99", "ulp_max", "ns_per_test"]
 FLOOR = 1e-3  # where a zero is drawn on log axes (labelled "0")
+SPHERE_FAMILIES = {"far_tiny", "grazing", "surface", "random", "degenerate"}
+# The planar shapes: (shape, method) -> colour; families per shape.
+PLANAR = [("plane", "lecture", "#9467bd"), ("plane", "certified", "#4b2a6b"),
+          ("polygon", "projected", "#8c564b"), ("polygon", "certified", "#3f2620"),
+          ("triangle", "moller_trumbore", "#ff7f0e"), ("triangle", "watertight", "#1f77b4"),
+          ("triangle", "certified", "#000000"),
+          ("box", "naive", "#d62728"), ("box", "robust", "#2ca02c")]
+
+
+def is_sphere_family(f):
+    return f in SPHERE_FAMILIES or f.startswith("flake_L")
+
+
+def shape_of(f):
+    """The shape a family belongs to (box_node rows time slab_test, the node test)."""
+    if is_sphere_family(f):
+        return "sphere"
+    if f.startswith("mesh_"):
+        return "triangle"
+    if f == "box_node":
+        return "box"
+    return f
 
 
 def load_records(d):
@@ -48,9 +70,61 @@ def save(fig, d, name):
     plt.close(fig)
 
 
+def planar_speed_vs_accuracy(ax1, ax2, records):
+    """Second row: every plane, polygon, triangle and box method (ns per test on its own
+    family; triangles timed on the mesh families, boxes as the node test)."""
+    any_point = False
+    for shape, m, c in PLANAR:
+        for p in ("float", "double"):
+            rows = [r for r in records if r["method"] == m and r["precision"] == p and shape_of(r["family"]) == shape]
+            if not rows:
+                continue
+            if shape == "triangle":
+                timing = [r for r in rows if r["family"].startswith("mesh_")] or rows
+            elif shape == "box":
+                timing = [r for r in rows if r["family"] == "box_node"] or rows
+            else:
+                timing = rows
+            ns = sum(r["ns_per_test"] for r in timing) / len(timing)
+            graded = [r for r in rows if r["family"] != "box_node"]  # the node test has no t
+            with_t = [r for r in graded if r["ulp_max"] > 0 or r["ulp_p99"] > 0] or graded
+            p99 = max((r["ulp_p99"] for r in with_t), default=0.0)
+            umax = max((r["ulp_max"] for r in with_t), default=0.0)
+            cases = sum(r["cases"] for r in rows)
+            bad = sum(r["false_hits"] + r["false_misses"] + r["wrong_closest"] for r in rows)
+            rate = bad / cases if cases else 0.0
+            mk = MARKERS[p]
+            label = f"{shape} {m} {p}"
+            ax1.scatter([ns], [max(p99, FLOOR)], color=c, marker=mk, s=60, label=label)
+            ax1.scatter([ns], [max(umax, FLOOR)], facecolors="none", edgecolors=c, marker=mk, s=90)
+            ax1.plot([ns, ns], [max(p99, FLOOR), max(umax, FLOOR)], color=c, lw=0.8, alpha=0.6)
+            ax2.scatter([ns], [max(rate, 1e-8)], color=c, marker=mk, s=60, label=label)
+            ax2.annotate(f"{bad}", (ns, max(rate, 1e-8)), textcoords="offset points", xytext=(5, 4), fontsize=7)
+            any_point = True
+    for ax in (ax1, ax2):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.set_xlabel("ns per test (triangles: mesh families, boxes: slab node test)")
+    ax1.set_ylabel("t error [ULP] over the planar families\n(filled: p99, hollow: max)")
+    ax1.set_title("Planar shapes: speed versus accuracy")
+    ax2.set_ylabel("misclassified / cases (1e-8 = none)")
+    ax2.set_title("Planar shapes: false hits + misses + wrong closest")
+    if any_point:
+        ax2.legend(fontsize=6, loc="best", ncol=2)
+
+
 def speed_vs_accuracy(d, records):
+    sphere = [r for r in records if is_sphere_family(r["family"])]
+    planar = [r for r in records if not is_sphere_family(r["family"])]
+    if planar:
+        fig, axes = plt.subplots(2, 2, figsize=(12, 9.6))
+        (ax1, ax2), (ax3, ax4) = axes
+        planar_speed_vs_accuracy(ax3, ax4, planar)
+    else:
+        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.8))
+    records = sphere or records
     fam = speed_family(records)
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.8))
     for m in METHODS:
         for p in ("float", "double"):
             rows = [r for r in records if r["method"] == m and r["precision"] == p]
@@ -82,7 +156,57 @@ def speed_vs_accuracy(d, records):
     ax2.set_title("Misclassification (false hits + misses + wrong sphere)")
     ax2.grid(True, which="both", alpha=0.3)
     ax2.legend(fontsize=7, loc="best")
+    fig.tight_layout()
     save(fig, d, "speed_vs_accuracy")
+
+
+def watertightness(d):
+    """Holes per million edge- and vertex-aimed rays, per method and mesh (float and double)."""
+    path = os.path.join(d, "watertightness.csv")
+    if not os.path.exists(path):
+        return False
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return False
+    meshes = list(dict.fromkeys(r["mesh"] for r in rows))
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    colors = {"moller_trumbore": "#ff7f0e", "watertight": "#1f77b4", "certified": "#000000"}
+    fig, axes = plt.subplots(2, 2, figsize=(13, 7.5), sharey=True)
+    width = 0.8 / max(len(methods), 1)
+    for row_i, aim in enumerate(("vertex", "edge")):
+        for col, p in enumerate(("float", "double")):
+            ax = axes[row_i][col]
+            for k, m in enumerate(methods):
+                xs, ys, labels = [], [], []
+                for i, mesh in enumerate(meshes):
+                    rs = [r for r in rows if r["method"] == m and r["precision"] == p and r["mesh"] == mesh
+                          and r["aim"] == aim]
+                    if not rs:
+                        continue
+                    holes = int(rs[0]["holes"])
+                    rays = int(rs[0]["rays"])
+                    xs.append(i + (k - (len(methods) - 1) / 2) * width)
+                    ys.append(max(1e6 * holes / max(rays, 1), 0.1))
+                    labels.append(str(holes))
+                ax.bar(xs, ys, width=width, color=colors.get(m, "#888888"), label=m)
+                for x, y, lab in zip(xs, ys, labels):
+                    ax.annotate(lab, (x, y), textcoords="offset points", xytext=(0, 2), ha="center", fontsize=6)
+            ax.set_yscale("log")
+            ax.set_ylim(0.1, 1e6)
+            ax.set_xticks(range(len(meshes)))
+            ax.set_xticklabels(meshes, rotation=20, fontsize=8)
+            ax.set_title(f"{aim}-aimed rays, {p}")
+            ax.grid(True, axis="y", which="both", alpha=0.3)
+            if col == 0:
+                ax.set_ylabel("holes per million rays\n(0.1 = none; labels: hole count)")
+    axes[0][0].legend(fontsize=8)
+    rays = sum(int(r["rays"]) for r in rows if r["method"] == methods[0])
+    fig.suptitle(f"Watertightness on closed meshes: rays exactly through shared vertices and edges "
+                 f"({rays} rays per method over both precisions)", fontsize=10)
+    fig.tight_layout()
+    save(fig, d, "watertightness")
+    return True
 
 
 def stability(d):
@@ -175,7 +299,10 @@ def check(d):
     with open(os.path.join(d, "conformance.csv")) as f:
         if next(csv.reader(f)) != FIELDS:
             errors.append("conformance.csv header differs from the record fields")
-    for name in ("speed_vs_accuracy", "stability", "error_image"):
+    names = ["speed_vs_accuracy", "stability", "error_image"]
+    if os.path.exists(os.path.join(d, "watertightness.csv")):
+        names.append("watertightness")
+    for name in names:
         for ext in ("png", "svg"):
             p = os.path.join(d, f"{name}.{ext}")
             if not os.path.exists(p) or os.path.getsize(p) < 2000:
@@ -198,6 +325,7 @@ def main(argv):
     stability(d)
     error_image(d, "float")
     error_image(d, "double")
+    watertightness(d)
     print(f"charts written to {os.path.abspath(d)}")
     return 0
 
