@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <rayproof/detail/materialize.hpp>
 #include <rayproof/mesh/triangle_mesh.hpp>
 
 #include "planar_cases.hpp"
@@ -20,7 +21,11 @@ namespace rayproof::cases {
 inline TriangleMesh<double> snap_to_float(const TriangleMesh<double>& m)
 {
     TriangleMesh<double> out = m;
-    for (Vec3<double>& v : out.vertices) v = Vec3<double>(Vec3<float>(v));
+    for (Vec3<double>& v : out.vertices) {
+        Vec3<float> f(v);
+        detail::pin(f); // keep the rounding (GCC 12.2 SLP bug, see detail/materialize.hpp)
+        v = Vec3<double>(f);
+    }
     return out;
 }
 

@@ -15,6 +15,7 @@
 
 #include <rayproof/box/box.hpp>
 #include <rayproof/detail/exact_float.hpp>
+#include <rayproof/detail/materialize.hpp>
 #include <rayproof/plane/plane.hpp>
 #include <rayproof/polygon/polygon.hpp>
 #include <rayproof/ray.hpp>
@@ -30,10 +31,15 @@ struct ShapeCase {
     Shape shape;
 };
 
+/// v rounded to T, each component pinned (detail::pin): GCC 12.2's SLP vectoriser otherwise drops
+/// double(float(x)) round trips in callers (the library's Bug 3), and exact_aim<float> then built
+/// rays that were not float (found by the planar benchmark).
 template <class T>
 Vec3<T> to_t(const Vec3<double>& v)
 {
-    return Vec3<T>(static_cast<T>(v.x), static_cast<T>(v.y), static_cast<T>(v.z));
+    Vec3<T> r(static_cast<T>(v.x), static_cast<T>(v.y), static_cast<T>(v.z));
+    detail::pin(r);
+    return r;
 }
 
 /// A ray with origin + 1·direction == target exactly in real arithmetic, origin and direction of
@@ -89,7 +95,8 @@ std::vector<ShapeCase<T, Plane<T>>> plane_cases(std::size_t n, std::uint64_t see
         ShapeCase<T, Plane<T>> k;
         k.shape.normal = to_t<T>(nrm * rng.log_uniform(-2, 2));
         k.shape.d = static_cast<T>(-glm::dot(nrm * double(glm::length(Vec3<double>(k.shape.normal))), p0));
-        const Vec3<double> e = p0 + scale * rng.unit_vector() * rng.uniform(0.1, 10);
+        const Vec3<double> u = rng.unit_vector(); // one draw per statement: a defined order on every compiler
+        const Vec3<double> e = p0 + scale * u * rng.uniform(0.1, 10);
         Vec3<double> d = rng.unit_vector();
         const std::uint64_t kind = rng.below(6);
         if (kind < 2) { // grazing: remove most of the normal component
@@ -190,7 +197,10 @@ std::vector<ShapeCase<T, Polygon<T>>> polygon_cases(std::size_t n, std::uint64_t
         const std::size_t j = rng.below(nv);
         if (kind == 0) target = Vec3<double>(poly.vertices[j]);
         else if (kind == 1) target = (Vec3<double>(poly.vertices[j]) + Vec3<double>(poly.vertices[(j + 1) % nv])) * 0.5;
-        else target = verts[j] * rng.uniform(0, 1) + verts[(j + 1) % nv] * rng.uniform(0, 1) * 0.5;
+        else {
+            const double wa = rng.uniform(0, 1), wb = rng.uniform(0, 1); // declarators are sequenced
+            target = verts[j] * wa + verts[(j + 1) % nv] * wb * 0.5;
+        }
         std::optional<Ray<T>> r = exact_aim<T>(rng, target, scale * 4);
         if (!r) {
             r = Ray<T>{};
@@ -276,10 +286,12 @@ std::vector<ShapeCase<T, Box<T>>> box_cases(std::size_t n, std::uint64_t seed)
     for (std::size_t i = 0; i < n; ++i) {
         const int e2 = int(rng.below(53)) - 26; // 2^-26 .. 2^26 ~ 1e-8 .. 1e8
         const double s = std::ldexp(1.0, e2);
-        const Vec3<double> lo = s * Vec3<double>(std::round(rng.uniform(-64, 64)), std::round(rng.uniform(-64, 64)),
-                                                 std::round(rng.uniform(-64, 64)));
-        const Vec3<double> ext = s * Vec3<double>(1 + std::round(rng.uniform(0, 63)), 1 + std::round(rng.uniform(0, 63)),
-                                                  1 + std::round(rng.uniform(0, 63)));
+        // One draw per declarator: constructor arguments have no defined evaluation order, and the
+        // cases must be the same whatever the compiler (regression: GCC and clang built different
+        // box cases from one seed).
+        Vec3<double> lo, ext;
+        for (int a = 0; a < 3; ++a) lo[a] = s * std::round(rng.uniform(-64, 64));
+        for (int a = 0; a < 3; ++a) ext[a] = s * (1 + std::round(rng.uniform(0, 63)));
         ShapeCase<T, Box<T>> k;
         k.shape.lo = to_t<T>(lo);
         k.shape.hi = to_t<T>(lo + ext);
@@ -317,7 +329,8 @@ std::vector<ShapeCase<T, Box<T>>> box_cases(std::size_t n, std::uint64_t seed)
                 for (int c = 0; c < 3; ++c)
                     if (q.direction[c] == T(0) && rng.coin()) q.direction[c] = -T(0);
             } else {
-                q.origin = to_t<T>(target + rng.unit_vector() * (s * rng.uniform(80, 400)));
+                const Vec3<double> u = rng.unit_vector();
+                q.origin = to_t<T>(target + u * (s * rng.uniform(80, 400)));
                 q.direction = to_t<T>(target - Vec3<double>(q.origin));
             }
             r = q;

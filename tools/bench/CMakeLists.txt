@@ -14,3 +14,15 @@ add_test(NAME rayproof-bench-sphere-smoke
   COMMAND rayproof-bench-sphere --quick --benchmark_min_time=0.01 --benchmark_repetitions=1
           --json "${CMAKE_CURRENT_BINARY_DIR}/bench-smoke.json")
 set_tests_properties(rayproof-bench-sphere-smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
+
+# rayproof-bench-planar: the ray–triangle and ray–box methods (mesh, aimed, BVH-node and box
+# families), same conventions as rayproof-bench-sphere.
+add_executable(rayproof-bench-planar planar_bench.cpp)
+target_link_libraries(rayproof-bench-planar PRIVATE
+  rayproof::rayproof rayproof::cases benchmark::benchmark nlohmann_json::nlohmann_json)
+rayproof_target_options(rayproof-bench-planar)
+
+add_test(NAME rayproof-bench-planar-smoke
+  COMMAND rayproof-bench-planar --quick --benchmark_min_time=0.01 --benchmark_repetitions=1
+          --json "${CMAKE_CURRENT_BINARY_DIR}/bench-planar-smoke.json")
+set_tests_properties(rayproof-bench-planar-smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
