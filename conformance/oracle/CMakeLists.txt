@@ -2,7 +2,13 @@
 # planar oracle (planes, polygons, triangles, boxes, meshes; Interval_nt filters + Mpzf/Gmpq).
 # Independent of lib/ in its computations; the tests use lib/ only to build inputs.
 
+# The curved shapes of issue 4 (quadrics, tori, patches, CSG) list their sources in curved.cmake.
+set(RAYPROOF_ORACLE_CURVED_SOURCES "")
+set(RAYPROOF_ORACLE_CURVED_TESTS "")
+include("${CMAKE_CURRENT_SOURCE_DIR}/curved.cmake")
+
 add_library(rayproof_oracle STATIC
+  ${RAYPROOF_ORACLE_CURVED_SOURCES}
   sphere_oracle.cpp
   exact_root.cpp
   ulp_error.cpp
@@ -32,6 +38,7 @@ rayproof_harness_options(rayproof_oracle)
 # Catch2 tests: run `rayproof_oracle_tests [.timing]` by hand.
 find_package(Catch2 REQUIRED)
 add_executable(rayproof_oracle_tests
+  ${RAYPROOF_ORACLE_CURVED_TESTS}
   tests/main.cpp
   tests/test_solve.cpp
   tests/test_roots.cpp

@@ -1,0 +1,3 @@
+# Bicubic Bézier patches and the Utah teapot.
+list(APPEND RAYPROOF_HEADERS
+)

@@ -1,0 +1,3 @@
+# CSG trees over solids that report their entry/exit intervals.
+list(APPEND RAYPROOF_HEADERS
+)

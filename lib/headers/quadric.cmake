@@ -1,0 +1,3 @@
+# Quadrics: the general quadric, cylinders, cones (NFF's truncated cone), ellipsoids.
+list(APPEND RAYPROOF_HEADERS
+)

@@ -1,0 +1,3 @@
+# Tori (quartic roots) and the polynomial root finder.
+list(APPEND RAYPROOF_HEADERS
+)

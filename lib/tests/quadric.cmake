@@ -1,0 +1,3 @@
+# Unit tests: Quadrics: the general quadric, cylinders, cones (NFF's truncated cone), ellipsoids.
+list(APPEND RAYPROOF_UNIT_TEST_SOURCES
+)

@@ -1,0 +1,3 @@
+# Unit tests: Tori (quartic roots) and the polynomial root finder.
+list(APPEND RAYPROOF_UNIT_TEST_SOURCES
+)
