@@ -1,3 +1,4 @@
 # Unit tests: CSG trees over solids that report their entry/exit intervals.
 list(APPEND RAYPROOF_UNIT_TEST_SOURCES
+  test_csg.cpp
 )

@@ -48,10 +48,19 @@ public:
     std::uint64_t below(std::uint64_t n) { return n == 0 ? 0 : g_() % n; }
     int integer(int lo, int hi) { return lo + static_cast<int>(below(static_cast<std::uint64_t>(hi - lo + 1))); }
     bool coin() { return (g_() >> 63) != 0; }
+    /// A point of [-1, 1)^3, coordinates drawn in x, y, z order (constructor arguments have no
+    /// defined evaluation order, so they are drawn one per statement).
+    Vec3<double> in_cube()
+    {
+        const double x = uniform(-1, 1);
+        const double y = uniform(-1, 1);
+        const double z = uniform(-1, 1);
+        return {x, y, z};
+    }
     Vec3<double> unit_vector()
     {
         for (;;) {
-            const Vec3<double> v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+            const Vec3<double> v = in_cube(); // one draw per statement: the same cases on every compiler
             const double l2 = glm::dot(v, v);
             if (l2 > 1e-6 && l2 <= 1.0) return v / std::sqrt(l2);
         }
@@ -59,7 +68,7 @@ public:
     Vec3<double> in_ball(double radius)
     {
         for (;;) {
-            const Vec3<double> v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+            const Vec3<double> v = in_cube();
             if (glm::dot(v, v) <= 1.0) return radius * v;
         }
     }
