@@ -68,7 +68,7 @@ inline Enclosure<W> exact_root_enclosure(const ExactSphereTerms& x, bool far) no
     constexpr W u = std::numeric_limits<W>::epsilon() / W(2);
     int ea = 0, eb = 0, ec = 0, ed = 0;
     const W ma = x.a.split<W>(ea), mb = x.b.split<W>(eb), mc = x.cc.split<W>(ec), md = x.disc.split<W>(ed);
-    auto rel = [u](W m) { return m != W(0) ? W(3) * u : W(0); }; // zero is exact
+    auto rel = [](W m) { return m != W(0) ? W(3) * u : W(0); }; // zero is exact (u: constexpr, not captured)
     const W ra = rel(ma), rb = rel(mb), rc = rel(mc), rd = rel(md);
     const W slack = W(1) + W(64) * u; // the few roundings in forming the bound itself
     // The final scaling into W: exact unless t leaves W's normal range.
