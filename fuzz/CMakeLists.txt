@@ -56,3 +56,22 @@ rayproof_add_fuzzer(fuzz_mesh_reader
     SOURCES mesh_reader_fuzz.cpp
     LIBS rayproof::meshio
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/mesh" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/mesh")
+
+# Planar shapes against the exact planar oracle: triangles (Möller–Trumbore, watertight,
+# certified), polygons (projected, certified; both edge rules) and boxes (slab tests and the box
+# primitive, naive and robust).
+rayproof_add_fuzzer(fuzz_triangle
+    SOURCES triangle_fuzz.cpp
+    LIBS rayproof::rayproof rayproof::oracle
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/triangle" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/triangle")
+
+rayproof_add_fuzzer(fuzz_polygon
+    SOURCES polygon_fuzz.cpp
+    LIBS rayproof::rayproof rayproof::oracle
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/polygon" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/polygon")
+
+rayproof_add_fuzzer(fuzz_slab
+    SOURCES slab_fuzz.cpp
+    LIBS rayproof::rayproof rayproof::oracle
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/slab" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/slab")
+

@@ -118,3 +118,35 @@ TEST_CASE("regression: certified double: subnormal centre, origin on the surface
     CHECK(std::abs(std::ldexp(static_cast<long double>(m), e) - static_cast<long double>(eps) * eps) <=
           0x1p-50L * static_cast<long double>(eps) * eps);
 }
+
+// Bug 5: the double triangle normal took the double path when its cross product had an
+// inf - inf = NaN component (std::fmax ignores NaN, so the range test passed), and unit_vector's
+// guard (std::max) let a NaN in y or z through: Möller–Trumbore and watertight reported hits with
+// a NaN normal on a valid triangle. Found by fuzz_triangle (fuzz/regressions/triangle/).
+TEST_CASE("regression: NaN normal of a double triangle whose cross product overflows", "[regression]")
+{
+    const Triangle<double> tri{{0, 0, 0}, {0x1p600, 0x1p600, 1}, {0x1p600, 0x1p601, 0}};
+    const Ray<double> r{{0x1.8p599, 0x1p600, -0x1.4p3}, {0, 0, 1}};
+    auto check = [&](auto method, bool must_hit) {
+        INFO(decltype(method)::name);
+        const auto h = intersect(r, tri, method);
+        if (!must_hit && !h) return; // Möller–Trumbore's own products overflow here: a miss is allowed
+        REQUIRE(h.has_value());
+        CHECK(h->t == 10.5);
+        CHECK(std::isfinite(h->normal.x));
+        CHECK(std::isfinite(h->normal.y));
+        CHECK(std::isfinite(h->normal.z));
+        // Exact direction of (v1 - v0) × (v2 - v0) = (-2^601, 2^600, 2^1200): +z up to 2^-600.
+        CHECK(h->normal.z == 1.0);
+    };
+    check(triangle_method::moller_trumbore, false);
+    check(triangle_method::watertight, true);
+    check(triangle_method::certified, true);
+    // unit_vector itself: a NaN in any component gives the fallback.
+    const Vec3<double> fb(0, 0, 1);
+    for (int i = 0; i < 3; ++i) {
+        Vec3<double> v(1, 2, 3);
+        v[i] = std::numeric_limits<double>::quiet_NaN();
+        CHECK(detail::unit_vector(v, fb) == fb);
+    }
+}

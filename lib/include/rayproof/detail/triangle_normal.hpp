@@ -2,6 +2,7 @@
 // triangle method.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -31,8 +32,8 @@ RAYPROOF_INLINE Vec3<W> triangle_cross_in(const Triangle<T>& tri) noexcept
 }
 
 /// unit((v1 - v0) × (v2 - v0)), not flipped toward any ray. Computed in double for float inputs;
-/// for double inputs in double when the cross product's largest component lies in
-/// [2^-900, 2^900], else in the wide type (no over/underflow for any finite vertices). Accuracy:
+/// for double inputs in double when every component of the cross product is finite, at most 2^900,
+/// and the largest at least 2^-900, else in the wide type (no over/underflow for any finite vertices). Accuracy:
 /// each component of the cross product is within γ_4·(|e1|×|e2|)_i (e1, e2 the edge vectors,
 /// rounded) of the exact one, so the direction is accurate to a few ULP unless the triangle is
 /// nearly degenerate (|n| ≪ |e1||e2|). A zero (degenerate) or non-finite cross product gives
@@ -45,8 +46,13 @@ RAYPROOF_INLINE Vec3<T> triangle_unit_normal(const Triangle<T>& tri, const Vec3<
         return Vec3<T>(static_cast<T>(n.x), static_cast<T>(n.y), static_cast<T>(n.z));
     } else {
         const Vec3<double> n = triangle_cross_in<double>(tri);
-        const double m = std::fmax(std::fmax(std::fabs(n.x), std::fabs(n.y)), std::fabs(n.z));
-        if (RAYPROOF_LIKELY(m >= 0x1p-900 && m <= 0x1p900)) return unit_vector(n, fallback);
+        // Every component in range (a NaN — inf - inf in the cross product — fails the test and
+        // takes the wide path; std::fmax would have ignored it: regression "NaN normal of a
+        // double triangle whose cross product overflows").
+        const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+        const double m = std::max(std::max(ax, ay), az);
+        if (RAYPROOF_LIKELY(ax <= 0x1p900 && ay <= 0x1p900 && az <= 0x1p900 && m >= 0x1p-900))
+            return unit_vector(n, fallback);
         using W = triangle_wide_t<T>;
         const Vec3<W> nw = unit_vector(triangle_cross_in<W>(tri), widen<W>(fallback));
         return Vec3<T>(static_cast<T>(nw.x), static_cast<T>(nw.y), static_cast<T>(nw.z));

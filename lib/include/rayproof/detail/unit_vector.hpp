@@ -17,8 +17,13 @@ namespace rayproof::detail {
 template <class T>
 RAYPROOF_INLINE Vec3<T> unit_vector(const Vec3<T>& v, const Vec3<T>& fallback) noexcept
 {
-    const T m = std::max(std::max(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
-    if (RAYPROOF_UNLIKELY(!(m > T(0) && m <= std::numeric_limits<T>::max()))) return fallback;
+    // Each component checked on its own: std::max drops a NaN in its second operand
+    // (regression "NaN normal of a double triangle whose cross product overflows").
+    const T ax = std::fabs(v.x), ay = std::fabs(v.y), az = std::fabs(v.z);
+    constexpr T big = std::numeric_limits<T>::max();
+    if (RAYPROOF_UNLIKELY(!(ax <= big && ay <= big && az <= big))) return fallback;
+    const T m = std::max(std::max(ax, ay), az);
+    if (RAYPROOF_UNLIKELY(!(m > T(0)))) return fallback;
     const Vec3<T> w = v / m; // components in [-1, 1], one of them ±1 (1/m could overflow)
     return w * (T(1) / std::sqrt(glm::dot(w, w)));
 }
