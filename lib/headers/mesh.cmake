@@ -1,5 +1,6 @@
 # Indexed triangle meshes.
 list(APPEND RAYPROOF_HEADERS
+  rayproof/detail/prepared_ray.hpp
   rayproof/mesh/access.hpp
   rayproof/mesh/bounding_box.hpp
   rayproof/mesh/intersect.hpp

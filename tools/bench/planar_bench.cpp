@@ -17,7 +17,11 @@
 //   node_interval  the same with slab_interval(), counting hits and keeping the nearest entry;
 //   box            cases::box_cases: one box intersect() per case, all cases per iteration.
 // items = ray–primitive tests, so ns/test = 1e9 / items_per_second (CPU time). Triangles are
-// materialised from the mesh once (a triangle soup), so only the triangle test is timed.
+// materialised from the mesh once (a triangle soup), so only the triangle test is timed. The
+// triangle families call the library the way a renderer (and rayproof's own mesh traversal) does:
+// per ray, Method::prepare(ray) once where the method has a per-ray form (watertight: the
+// permutation and shear of Woop et al.), inside the timed loop, then every triangle through it;
+// methods without one (moller_trumbore, certified: nothing per ray to hoist) get the ray itself.
 //
 // Repetitions default to 5 with Google Benchmark's random interleaving (each repetition of every
 // benchmark is run in a shuffled order, so drift on a shared machine hits all methods alike);
@@ -46,6 +50,7 @@
 #include <nlohmann/json.hpp>
 
 #include <rayproof/box/intersect.hpp>
+#include <rayproof/detail/prepared_ray.hpp>
 #include <rayproof/detail/exact_float.hpp>
 #include <rayproof/mesh/access.hpp>
 #include <rayproof/plane/plane.hpp>
@@ -391,7 +396,8 @@ RAYPROOF_INLINE void sink(const V& v)
     benchmark::DoNotOptimize(copy);
 }
 
-/// One ray (fixed for the inner loop) against every triangle, keeping the closest hit.
+/// One ray (fixed for the inner loop, prepared once per ray where the method has a per-ray form)
+/// against every triangle, keeping the closest hit.
 template <class T, class Method>
 void bm_triangles(benchmark::State& state, std::shared_ptr<const TriangleData<T>> data)
 {
@@ -402,10 +408,11 @@ void bm_triangles(benchmark::State& state, std::shared_ptr<const TriangleData<T>
     for (auto _ : state) {
         const Ray<T> ray = data->rays[k];
         if (++k == nr) k = 0;
+        const auto query = rayproof::detail::prepare_ray<Method>(ray); // Method::prepare or the ray
         Hit<T> best;
         best.t = ray.t_max;
         for (std::size_t i = 0; i < nt; ++i) {
-            const std::optional<Hit<T>> h = rayproof::intersect(ray, tris[i], Method{});
+            const std::optional<Hit<T>> h = Method::intersect(query, tris[i]);
             if (h && h->t < best.t) {
                 best = *h;
                 best.primitive = static_cast<std::uint32_t>(i);
@@ -417,7 +424,8 @@ void bm_triangles(benchmark::State& state, std::shared_ptr<const TriangleData<T>
                             static_cast<std::int64_t>(nt));
 }
 
-/// One ray against every triangle with occluded(), counting occluders (no early exit).
+/// One ray (prepared as in bm_triangles) against every triangle with occluded(), counting
+/// occluders (no early exit).
 template <class T, class Method>
 void bm_triangles_occluded(benchmark::State& state, std::shared_ptr<const TriangleData<T>> data)
 {
@@ -428,9 +436,10 @@ void bm_triangles_occluded(benchmark::State& state, std::shared_ptr<const Triang
     for (auto _ : state) {
         const Ray<T> ray = data->rays[k];
         if (++k == nr) k = 0;
+        const auto query = rayproof::detail::prepare_ray<Method>(ray);
         std::size_t count = 0;
         for (std::size_t i = 0; i < nt; ++i)
-            count += rayproof::occluded(ray, tris[i], Method{}) ? 1u : 0u;
+            count += Method::occluded(query, tris[i]) ? 1u : 0u;
         sink(count);
     }
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *

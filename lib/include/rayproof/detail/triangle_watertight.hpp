@@ -16,16 +16,20 @@
 #include "rayproof/detail/enclosure.hpp"
 #include "rayproof/detail/triangle_normal.hpp" // triangle_wide_t
 #include "rayproof/ray.hpp"
+#include "rayproof/triangle/triangle.hpp"
 
 namespace rayproof::detail {
 
 /// The per-ray constants of Woop et al. §3: kz = the dominant axis of |d| (ties to the lowest
 /// index), kx, ky the next two, swapped when d[kz] < 0 to keep the winding; the shear
 /// sx = d[kx]/d[kz], sy = d[ky]/d[kz] and sz = 1/d[kz]. In sheared space the ray is the +z axis
-/// from the origin and t = z.
+/// from the origin and t = z. perm = 2·kz + (1 if swapped) names the permutation (kx, ky, kz) in
+/// use (one of six), so the per-triangle code reads the vertices through compile-time indices
+/// (watertight_sheared_vertices) instead of runtime indices into registers.
 template <class T>
 struct WatertightShear {
     int kx = 0, ky = 1, kz = 2;
+    int perm = 4;
     T sx = T(0), sy = T(0), sz = T(0);
 };
 
@@ -37,7 +41,9 @@ RAYPROOF_INLINE WatertightShear<T> make_watertight_shear(const Vec3<T>& d) noexc
     s.kz = ax >= ay ? (ax >= az ? 0 : 2) : (ay >= az ? 1 : 2);
     s.kx = s.kz == 2 ? 0 : s.kz + 1;
     s.ky = s.kx == 2 ? 0 : s.kx + 1;
-    if (d[s.kz] < T(0)) std::swap(s.kx, s.ky);
+    const bool swapped = d[s.kz] < T(0);
+    if (swapped) std::swap(s.kx, s.ky);
+    s.perm = 2 * s.kz + (swapped ? 1 : 0);
     s.sx = d[s.kx] / d[s.kz];
     s.sy = d[s.ky] / d[s.kz];
     s.sz = T(1) / d[s.kz];
@@ -53,6 +59,29 @@ struct WatertightVertices {
     T x[3], y[3];          // sheared
 };
 
+/// Vertex i of w from its translated components (a_kx, a_ky, a_kz) = (v - e)[kx, ky, kz].
+/// Watertightness needs the sheared coordinates of a vertex to be the same bits in every triangle
+/// of the ray, whichever code path (intersect or occluded, prepared or not, any inlining context)
+/// computes them: each is one subtraction (v - e, a single IEEE operation) and a rounded product
+/// subtracted. The barriers forbid FMA contraction of a_kx - sx·a_kz (GCC's -ffp-contract=fast in
+/// GNU mode, clang's =on with FMA hardware), which a compiler might apply in one context and not
+/// in another; with them every vertex is sheared bit-identically everywhere. (The method's exact
+/// fallback and hit path recompute the vertices instead of keeping them, and rely on this too.)
+template <class T>
+RAYPROOF_INLINE void watertight_shear_vertex(WatertightVertices<T>& w, int i, T ax, T ay, T az,
+                                             const WatertightShear<T>& s) noexcept
+{
+    w.ax[i] = ax;
+    w.ay[i] = ay;
+    w.az[i] = az;
+    T px = s.sx * az, py = s.sy * az;
+    RAYPROOF_FP_BARRIER(px); // no FMA: the same vertex must shear bit-identically everywhere
+    RAYPROOF_FP_BARRIER(py);
+    w.x[i] = ax - px;
+    w.y[i] = ay - py;
+}
+
+/// The reference form: the vertices v[0..2] through the runtime indices s.kx, s.ky, s.kz.
 template <class T>
 RAYPROOF_INLINE WatertightVertices<T> make_watertight_vertices(const Vec3<T>& e, const Vec3<T>* v,
                                                                const WatertightShear<T>& s) noexcept
@@ -60,16 +89,62 @@ RAYPROOF_INLINE WatertightVertices<T> make_watertight_vertices(const Vec3<T>& e,
     WatertightVertices<T> w;
     for (int i = 0; i < 3; ++i) {
         const Vec3<T> a = v[i] - e;
-        w.ax[i] = a[s.kx];
-        w.ay[i] = a[s.ky];
-        w.az[i] = a[s.kz];
-        T px = s.sx * w.az[i], py = s.sy * w.az[i];
-        RAYPROOF_FP_BARRIER(px); // no FMA: the same vertex must shear bit-identically everywhere
-        RAYPROOF_FP_BARRIER(py);
-        w.x[i] = w.ax[i] - px;
-        w.y[i] = w.ay[i] - py;
+        watertight_shear_vertex(w, i, a[s.kx], a[s.ky], a[s.kz], s);
     }
     return w;
+}
+
+/// Component K (compile time) of v.
+template <int K, class T>
+RAYPROOF_INLINE T watertight_component(const Vec3<T>& v) noexcept
+{
+    static_assert(K >= 0 && K < 3, "component index");
+    if constexpr (K == 0)
+        return v.x;
+    else if constexpr (K == 1)
+        return v.y;
+    else
+        return v.z;
+}
+
+template <int KX, int KY, int KZ, class T>
+RAYPROOF_INLINE void watertight_shear_vertex_in(WatertightVertices<T>& w, int i, const Vec3<T>& v, const Vec3<T>& e,
+                                                const WatertightShear<T>& s) noexcept
+{
+    watertight_shear_vertex(w, i, watertight_component<KX>(v) - watertight_component<KX>(e),
+                            watertight_component<KY>(v) - watertight_component<KY>(e),
+                            watertight_component<KZ>(v) - watertight_component<KZ>(e), s);
+}
+
+template <int KX, int KY, int KZ, class T>
+RAYPROOF_INLINE WatertightVertices<T> watertight_sheared_vertices_in(const Vec3<T>& e, const Triangle<T>& tri,
+                                                                     const WatertightShear<T>& s) noexcept
+{
+    WatertightVertices<T> w;
+    watertight_shear_vertex_in<KX, KY, KZ>(w, 0, tri.v0, e, s);
+    watertight_shear_vertex_in<KX, KY, KZ>(w, 1, tri.v1, e, s);
+    watertight_shear_vertex_in<KX, KY, KZ>(w, 2, tri.v2, e, s);
+    return w;
+}
+
+/// The same values as make_watertight_vertices(e, {v0, v1, v2}, s), bit for bit ((v - e)[k] is
+/// v[k] - e[k], one IEEE subtraction either way), with the permutation s.perm dispatched once to
+/// compile-time component indices: the triangle is read in place, no runtime-indexed access into
+/// registers (which makes compilers spill it to the stack), and the branch is the same for every
+/// triangle of a ray (predicted).
+template <class T>
+RAYPROOF_INLINE WatertightVertices<T> watertight_sheared_vertices(const Vec3<T>& e, const Triangle<T>& tri,
+                                                                  const WatertightShear<T>& s) noexcept
+{
+    // perm = 2·kz + swapped; (kx, ky) = (kz+1, kz+2) mod 3, swapped when d[kz] < 0.
+    switch (s.perm) {
+    case 0: return watertight_sheared_vertices_in<1, 2, 0>(e, tri, s);
+    case 1: return watertight_sheared_vertices_in<2, 1, 0>(e, tri, s);
+    case 2: return watertight_sheared_vertices_in<2, 0, 1>(e, tri, s);
+    case 3: return watertight_sheared_vertices_in<0, 2, 1>(e, tri, s);
+    case 5: return watertight_sheared_vertices_in<1, 0, 2>(e, tri, s);
+    default: return watertight_sheared_vertices_in<0, 1, 2>(e, tri, s);
+    }
 }
 
 /// fl(fl(a b) - fl(c d)) with both products rounded on their own: an FMA-contracted form

@@ -6,11 +6,17 @@
 #include <cstdint>
 #include <optional>
 
+#include "rayproof/detail/prepared_ray.hpp"
 #include "rayproof/mesh/access.hpp"
 #include "rayproof/mesh/triangle_mesh.hpp"
 #include "rayproof/triangle/intersect.hpp"
 
 namespace rayproof {
+
+// Every traversal below prepares the ray once (Method::prepare, where the method has a per-ray
+// form: watertight's permutation and shear) and tests each triangle through it; the prepared
+// calls return exactly what the unprepared ones would (each method's contract), so the results
+// are those of intersect(ray, triangle, method) per triangle.
 
 /// Closest hit of the ray with the mesh's triangles by the given triangle method, testing every
 /// triangle (no acceleration structure). "Closest" is by the reported Hit::t; equal reported t
@@ -24,15 +30,16 @@ namespace rayproof {
 /// The method's contract carries over per triangle: with certified, the answer is the exact
 /// closest triangle up to ties within the rounding of t.
 template <class T, class Method = triangle_method::Default>
-inline std::optional<Hit<T>> intersect(const Ray<T>& ray, const TriangleMesh<T>& mesh, Method method = {}) noexcept
+inline std::optional<Hit<T>> intersect(const Ray<T>& ray, const TriangleMesh<T>& mesh, Method = {}) noexcept
 {
     std::optional<Hit<T>> best;
-    Ray<T> r = ray;
+    auto q = detail::prepare_ray<Method>(ray);
+    Ray<T>& r = detail::query_ray(q);
     const std::size_t n = mesh.triangles.size();
     for (std::size_t i = 0; i < n; ++i) {
         const std::optional<Triangle<T>> tri = mesh_triangle(mesh, i);
         if (!tri) continue;
-        const std::optional<Hit<T>> h = intersect(r, *tri, method);
+        const std::optional<Hit<T>> h = Method::intersect(q, *tri);
         if (h && (!best || h->t < best->t)) {
             best = h;
             best->primitive = static_cast<std::uint32_t>(i);
@@ -45,12 +52,13 @@ inline std::optional<Hit<T>> intersect(const Ray<T>& ray, const TriangleMesh<T>&
 /// Whether any triangle of the mesh is hit in (t_min, t_max]; equal to
 /// intersect(ray, mesh, method).has_value() (stops at the first hit).
 template <class T, class Method = triangle_method::Default>
-inline bool occluded(const Ray<T>& ray, const TriangleMesh<T>& mesh, Method method = {}) noexcept
+inline bool occluded(const Ray<T>& ray, const TriangleMesh<T>& mesh, Method = {}) noexcept
 {
+    const auto q = detail::prepare_ray<Method>(ray);
     const std::size_t n = mesh.triangles.size();
     for (std::size_t i = 0; i < n; ++i) {
         const std::optional<Triangle<T>> tri = mesh_triangle(mesh, i);
-        if (tri && occluded(ray, *tri, method)) return true;
+        if (tri && Method::occluded(q, *tri)) return true;
     }
     return false;
 }
@@ -60,14 +68,15 @@ inline bool occluded(const Ray<T>& ray, const TriangleMesh<T>& mesh, Method meth
 /// statistics (a ray through a shared edge may hit both triangles, or — with a method that has
 /// cracks — neither).
 template <class T, class Method, class F>
-inline std::size_t for_each_hit(const Ray<T>& ray, const TriangleMesh<T>& mesh, Method method, F&& f)
+inline std::size_t for_each_hit(const Ray<T>& ray, const TriangleMesh<T>& mesh, Method, F&& f)
 {
+    const auto q = detail::prepare_ray<Method>(ray);
     std::size_t count = 0;
     const std::size_t n = mesh.triangles.size();
     for (std::size_t i = 0; i < n; ++i) {
         const std::optional<Triangle<T>> tri = mesh_triangle(mesh, i);
         if (!tri) continue;
-        std::optional<Hit<T>> h = intersect(ray, *tri, method);
+        std::optional<Hit<T>> h = Method::intersect(q, *tri);
         if (!h) continue;
         h->primitive = static_cast<std::uint32_t>(i);
         ++count;

@@ -48,27 +48,64 @@ namespace rayproof::triangle_method {
 ///   Inputs: NaN/Inf anywhere, zero direction, t_min >= t_max: miss. Never a NaN or infinite t.
 /// - Hit::normal = unit((v1-v0)×(v2-v0)) (not flipped); Hit::u, v = V/det, W/det (the weights of
 ///   v1, v2) as computed, within a few u_T of the sheared-space barycentrics.
+///
+/// Per-ray form (Woop et al. §3 compute the permutation and shear once per ray, as Embree's
+/// precalculations do): prepare(ray) then intersect(prepared, tri) / occluded(prepared, tri) for
+/// every triangle. The results are bit-identical to intersect(ray, tri) / occluded(ray, tri)
+/// (which are exactly prepare + the prepared call), so the contract above holds unchanged; only
+/// the per-ray work (three divisions, the permutation, the validity of the ray) is not repeated.
 struct Watertight {
     static constexpr const char* name = "watertight";
 
+    /// A ray prepared for many triangles: the ray itself (its float components pinned, see
+    /// detail/materialize.hpp), its permutation and shear (Woop et al. §3), and is_valid(ray).
+    /// A traversal may lower ray.t_max to a value in (ray.t_min, ray.t_max] (a reported t, after a
+    /// hit: the mesh routines do): the results are then those of the unprepared calls on the
+    /// narrowed ray (the shear and the validity do not depend on t_max). Any other change needs a
+    /// new prepare().
     template <class T>
-    static RAYPROOF_INLINE std::optional<Hit<T>> intersect(const Ray<T>& ray_in, const Triangle<T>& tri_in) noexcept
+    struct Prepared {
+        Ray<T> ray{};
+        detail::WatertightShear<T> shear{};
+        bool valid = false; // is_valid(ray): checked on the hit path only
+    };
+
+    /// The per-ray constants of ray. Never fails: an invalid ray prepares to a form that every
+    /// triangle misses (as the unprepared calls do).
+    template <class T>
+    static RAYPROOF_INLINE Prepared<T> prepare(const Ray<T>& ray_in) noexcept
     {
-        const Ray<T> ray = detail::materialize(ray_in);
-        const Triangle<T> tri = detail::materialize(tri_in);
-        Hit<T> h;
-        if (!test(ray, tri, true, h)) return std::nullopt;
-        h.normal = detail::triangle_unit_normal(tri, detail::triangle_fallback_normal(ray.direction));
-        return h;
+        Prepared<T> p;
+        p.ray = detail::materialize(ray_in);
+        p.shear = detail::make_watertight_shear(p.ray.direction);
+        p.valid = is_valid(p.ray);
+        return p;
     }
 
     template <class T>
-    static RAYPROOF_INLINE bool occluded(const Ray<T>& ray_in, const Triangle<T>& tri_in) noexcept
+    static RAYPROOF_INLINE std::optional<Hit<T>> intersect(const Ray<T>& ray, const Triangle<T>& tri) noexcept
     {
-        const Ray<T> ray = detail::materialize(ray_in);
-        const Triangle<T> tri = detail::materialize(tri_in);
-        Hit<T> h;
-        return test(ray, tri, false, h);
+        return intersect(prepare(ray), tri);
+    }
+
+    template <class T>
+    static RAYPROOF_INLINE bool occluded(const Ray<T>& ray, const Triangle<T>& tri) noexcept
+    {
+        return occluded(prepare(ray), tri);
+    }
+
+    /// intersect(ray, tri) for the prepared ray: the same result, bit for bit (same contract).
+    template <class T>
+    static RAYPROOF_INLINE std::optional<Hit<T>> intersect(const Prepared<T>& p, const Triangle<T>& tri) noexcept
+    {
+        return test(p, tri, true);
+    }
+
+    /// occluded(ray, tri) for the prepared ray: the same result (same contract).
+    template <class T>
+    static RAYPROOF_INLINE bool occluded(const Prepared<T>& p, const Triangle<T>& tri) noexcept
+    {
+        return test(p, tri, false).has_value();
     }
 
 private:
@@ -78,26 +115,34 @@ private:
         return t > ray.t_min && t <= ray.t_max && detail::is_finite(t);
     }
 
+    // The Hit is built on the hit paths only (no per-triangle initialisation of an unused Hit);
+    // with want_hit false its fields other than existence are not computed.
     template <class T>
-    static RAYPROOF_INLINE bool test(const Ray<T>& ray, const Triangle<T>& tri, bool want_hit, Hit<T>& h) noexcept
+    static RAYPROOF_INLINE std::optional<Hit<T>> test(const Prepared<T>& p, const Triangle<T>& tri, bool want_hit) noexcept
     {
-        // Woop et al. §3: per-ray permutation and shear; translated and sheared vertices.
-        const detail::WatertightShear<T> s = detail::make_watertight_shear(ray.direction);
-        const Vec3<T> v[3] = {tri.v0, tri.v1, tri.v2};
-        const detail::WatertightVertices<T> w = detail::make_watertight_vertices(ray.origin, v, s);
+        const Ray<T>& ray = p.ray;
+        // Woop et al. §3: vertices translated to the origin, permuted and sheared by the ray's
+        // prepared constants (the permutation as compile-time indices, the triangle read in place).
+        const detail::WatertightVertices<T> w = detail::watertight_sheared_vertices(ray.origin, tri, p.shear);
         // Edge functions U, V, W (the weights of v0, v1, v2) in T.
         T e[3];
         detail::watertight_edges(w, e);
+        // Mixed strict signs: a miss, decided before anything else. Rounding is monotone (overflow
+        // to ±inf included), so a computed e_i < 0 or > 0 (not zero, not NaN) has the exact sign
+        // of the edge function of the rounded x, y: the exact fallback would reject as well. lo, hi
+        // are two of the e_i (a NaN may hide from them: then no rejection here, the exact path
+        // decides), one branch for the common miss.
+        const T lo01 = e[0] < e[1] ? e[0] : e[1], hi01 = e[0] > e[1] ? e[0] : e[1];
+        const T lo = lo01 < e[2] ? lo01 : e[2], hi = hi01 > e[2] ? hi01 : e[2];
+        if ((lo < T(0)) & (hi > T(0))) return std::nullopt;
         using detail::is_finite;
         const bool fast = e[0] != T(0) && e[1] != T(0) && e[2] != T(0) && is_finite(e[0]) && is_finite(e[1]) &&
                           is_finite(e[2]);
         if (RAYPROOF_LIKELY(fast)) {
-            // Non-zero finite values have the exact signs (rounding is monotone): reject mixed signs.
-            if ((e[0] < T(0) || e[1] < T(0) || e[2] < T(0)) && (e[0] > T(0) || e[1] > T(0) || e[2] > T(0)))
-                return false;
+            // Non-zero finite values of one sign: the exact signs agree.
             const T det = e[0] + e[1] + e[2]; // same signs: no cancellation, non-zero
             T z[3];
-            for (int i = 0; i < 3; ++i) z[i] = s.sz * w.az[i];
+            for (int i = 0; i < 3; ++i) z[i] = p.shear.sz * w.az[i];
             const T num = e[0] * z[0] + e[1] * z[1] + e[2] * z[2];
             // Overflow, or magnitudes where the products e_i z_i may have underflowed: wide path.
             // (tiny = min_normal·2^(p+2): an underflow's η is then below u^2 relative.)
@@ -106,46 +151,80 @@ private:
                 // Sign-safe interval test (Woop et al. §3, generalised to (t_min, t_max]).
                 const T num_s = det < T(0) ? -num : num; // xorf(num, sign(det))
                 const T abs_det = std::fabs(det);
-                if (!(num_s > ray.t_min * abs_det) || num_s > ray.t_max * abs_det) return false;
+                if (!(num_s > ray.t_min * abs_det) || num_s > ray.t_max * abs_det) return std::nullopt;
                 const T t = num / det;
-                if (!in_interval(ray, t)) return false;
-                if (!(is_valid(ray) && is_valid(tri))) return false; // hit path only
-                if (want_hit) fill<T, T>(h, w, z, e, det, t);
-                return true;
+                if (!in_interval(ray, t)) return std::nullopt;
+                if (!(p.valid && is_valid(tri))) return std::nullopt; // hit path only
+                if (want_hit) return fill_fast(p, tri, e[0], e[1], e[2], det, t);
+                return Hit<T>{};
             }
         }
-        return wide(ray, tri, s, w, want_hit, h);
+        return wide(p, tri, want_hit);
     }
 
     // The paper's fallback, exact for both T: edge-function signs exact, det and t in the wide
     // type W (no overflow of det, t or z = a_kz / d_kz there).
     template <class T>
-    static RAYPROOF_NOINLINE bool wide(const Ray<T>& ray, const Triangle<T>& tri, const detail::WatertightShear<T>& s,
-                                       const detail::WatertightVertices<T>& w, bool want_hit, Hit<T>& h) noexcept
+    static RAYPROOF_NOINLINE std::optional<Hit<T>> wide(const Prepared<T>& p, const Triangle<T>& tri, bool want_hit) noexcept
     {
         using W = detail::triangle_wide_t<T>;
-        if (!(is_valid(ray) && is_valid(tri))) return false;
+        if (!(p.valid && is_valid(tri))) return std::nullopt;
+        const Ray<T>& ray = p.ray;
+        const detail::WatertightShear<T>& s = p.shear;
+        // Recomputed rather than passed (the fast path keeps its values in registers): the same
+        // bits, every operation being the same single IEEE operation (see watertight_shear_vertex).
+        const detail::WatertightVertices<T> w = detail::watertight_sheared_vertices(ray.origin, tri, s);
         W e[3];
         int sg[3];
         try {
-            if (!detail::watertight_exact_edges(w, e, sg)) return false;
+            if (!detail::watertight_exact_edges(w, e, sg)) return std::nullopt;
         } catch (...) { // std::bad_alloc in ExactFloat: nothing can be decided
-            return false;
+            return std::nullopt;
         }
-        if ((sg[0] < 0 || sg[1] < 0 || sg[2] < 0) && (sg[0] > 0 || sg[1] > 0 || sg[2] > 0)) return false;
-        if (sg[0] == 0 && sg[1] == 0 && sg[2] == 0) return false; // det == 0: edge-on or degenerate
+        if ((sg[0] < 0 || sg[1] < 0 || sg[2] < 0) && (sg[0] > 0 || sg[1] > 0 || sg[2] > 0)) return std::nullopt;
+        if (sg[0] == 0 && sg[1] == 0 && sg[2] == 0) return std::nullopt; // det == 0: edge-on or degenerate
         const W det = e[0] + e[1] + e[2];
         const W dk = static_cast<W>(ray.direction[s.kz]);
         W z[3];
         for (int i = 0; i < 3; ++i) z[i] = static_cast<W>(w.az[i]) / dk;
         const W num = e[0] * z[0] + e[1] * z[1] + e[2] * z[2];
         const W tw = num / det;
-        if (!(std::abs(tw) <= static_cast<W>(std::numeric_limits<T>::max()))) return false;
+        if (!(std::abs(tw) <= static_cast<W>(std::numeric_limits<T>::max()))) return std::nullopt;
         T t = static_cast<T>(tw);
         RAYPROOF_FP_BARRIER(t); // keep the narrowing (see config.hpp)
-        if (!in_interval(ray, t)) return false;
-        if (want_hit) fill<T, W>(h, w, z, e, det, t);
-        return true;
+        if (!in_interval(ray, t)) return std::nullopt;
+        Hit<T> h;
+        if (want_hit) {
+            fill<T, W>(h, w, z, e, det, t);
+            set_normal(h, p, tri);
+        }
+        return h;
+    }
+
+    // The hit path of the fast test, out of line: the sheared vertices and z are recomputed (the
+    // same bits, see wide(); z_i = sz·a_kz,i is one product) and e comes by value, so that the
+    // per-triangle loop neither keeps them live nor stores them for the rare hit.
+    template <class T>
+    static RAYPROOF_NOINLINE Hit<T> fill_fast(const Prepared<T>& p, const Triangle<T>& tri, T e0, T e1, T e2, T det,
+                                              T t) noexcept
+    {
+        const detail::WatertightVertices<T> w = detail::watertight_sheared_vertices(p.ray.origin, tri, p.shear);
+        const T e[3] = {e0, e1, e2};
+        T z[3];
+        for (int i = 0; i < 3; ++i) z[i] = p.shear.sz * w.az[i];
+        Hit<T> h;
+        fill<T, T>(h, w, z, e, det, t);
+        set_normal(h, p, tri);
+        return h;
+    }
+
+    // Out of line (hit paths only): the normal widens the vertices, so it works on a pinned copy
+    // (the GCC 12 SLP bug, detail/materialize.hpp); the test itself never widens them.
+    template <class T>
+    static RAYPROOF_INLINE void set_normal(Hit<T>& h, const Prepared<T>& p, const Triangle<T>& tri) noexcept
+    {
+        h.normal = detail::triangle_unit_normal(detail::materialize(tri),
+                                                detail::triangle_fallback_normal(p.ray.direction));
     }
 
     template <class T, class W>
