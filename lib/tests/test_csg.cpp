@@ -276,3 +276,26 @@ TEMPLATE_TEST_CASE("csg: random trees give well-formed spans and consistent hits
         }
     }
 }
+
+// Found while writing the CSG oracle: evaluation recursed without remembering results, so a
+// subtree shared by several parents was evaluated once per path — `x = x ∪ x` chained 23 deep
+// took 0.45 s for one ray, 64 deep (a valid tree) would never finish. Now bottom-up, once per node.
+TEMPLATE_TEST_CASE("regression: shared subtrees are evaluated once", "[csg][regression]", float, double)
+{
+    using T = TestType;
+    CsgTree<T> t;
+    std::uint32_t x = t.add_leaf(Box<T>{Vec3<T>(-1), Vec3<T>(1)});
+    for (int i = 1; i < csg_max_depth; ++i) x = t.add_operation(CsgOp::union_, x, x);
+    REQUIRE(is_valid(t));
+    const auto h = intersect(ray<T>({0, 0, -4}, {0, 0, 1}), t); // finishes: 63 combines
+    REQUIRE(h);
+    CHECK(h->t == T(3));
+    // Difference of a shared subtree with itself is empty; intersection is itself.
+    CsgTree<T> u;
+    const auto s = u.add_leaf(Sphere<T>{Vec3<T>(0), T(1)});
+    const auto d = u.add_operation(CsgOp::difference, s, s);
+    u.add_operation(CsgOp::union_, d, u.add_operation(CsgOp::intersection, s, s));
+    const auto hu = intersect(ray<T>({0, 0, -4}, {0, 0, 1}), u);
+    REQUIRE(hu);
+    CHECK(hu->t == T(3));
+}

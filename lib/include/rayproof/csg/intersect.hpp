@@ -4,6 +4,8 @@
 #pragma once
 
 #include <optional>
+#include <utility>
+#include <vector>
 #include <type_traits>
 #include <variant>
 
@@ -16,41 +18,53 @@ namespace rayproof {
 
 namespace detail {
 
+// Bottom-up over the node array (children before parents): each node needed by the root is
+// evaluated exactly once, so a subtree shared by several parents costs once, not once per path
+// (a chain `x = x ∪ x` of depth 64 is 64 combines, not 2^64: regression "shared subtrees are
+// evaluated once"), and no recursion is involved.
 template <class T, class SphereMethod>
-void csg_spans(const Ray<T>& ray, const CsgTree<T>& tree, std::uint32_t node, SpanList<T>& out, SphereMethod m)
+void csg_spans(const Ray<T>& ray, const CsgTree<T>& tree, SpanList<T>& out, SphereMethod m)
 {
-    out.clear();
-    const CsgNode& nd = tree.nodes[node];
-    // Leaf: the primitive's own spans, tagged with its index.
-    if (nd.leaf) {
-        std::visit(
-            [&](const auto& p) {
-                using P = std::decay_t<decltype(p)>;
-                if constexpr (std::is_same_v<P, Sphere<T>>) append_spans(ray, p, nd.a, out, m);
-                else append_spans(ray, p, nd.a, out);
-            },
-            tree.primitives[nd.a]);
-        return;
+    const std::size_t n = std::size_t(tree.root) + 1;
+    std::vector<unsigned char> needed(n, 0);
+    needed[tree.root] = 1;
+    for (std::size_t i = n; i-- > 0;) {
+        const CsgNode& nd = tree.nodes[i];
+        if (needed[i] && !nd.leaf) needed[nd.a] = needed[nd.b] = 1;
     }
-    // Inner node: evaluate the left child; an empty left operand decides intersection and
-    // difference without the right one (Roth's pruning).
-    SpanList<T> a, b;
-    csg_spans(ray, tree, nd.a, a, m);
-    if (a.empty() && nd.op != CsgOp::union_) return;
-    csg_spans(ray, tree, nd.b, b, m);
-    combine(a, b, nd.op, out);
+    std::vector<SpanList<T>> spans(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!needed[i]) continue;
+        const CsgNode& nd = tree.nodes[i];
+        // Leaf: the primitive's own spans, tagged with its index.
+        if (nd.leaf) {
+            std::visit(
+                [&](const auto& p) {
+                    using P = std::decay_t<decltype(p)>;
+                    if constexpr (std::is_same_v<P, Sphere<T>>) append_spans(ray, p, nd.a, spans[i], m);
+                    else append_spans(ray, p, nd.a, spans[i]);
+                },
+                tree.primitives[nd.a]);
+            continue;
+        }
+        // Inner node: an empty left operand decides intersection and difference (Roth's pruning).
+        if (spans[nd.a].empty() && nd.op != CsgOp::union_) continue;
+        combine(spans[nd.a], spans[nd.b], nd.op, spans[i]);
+    }
+    out = std::move(spans[tree.root]);
 }
 
 } // namespace detail
 
 /// The spans of the ray's whole line inside the CSG solid (a well-formed SpanList), or none for
-/// an invalid tree or ray. Recursion depth <= csg_max_depth (is_valid); allocates per node.
+/// an invalid tree or ray. O(nodes · spans): every node the root needs is evaluated once, shared
+/// subtrees included; no recursion; allocates one list per node.
 template <class T, class SphereMethod = sphere_method::GeometricPress>
 inline SpanList<T> csg_spans(const Ray<T>& ray, const CsgTree<T>& tree, SphereMethod m = {})
 {
     SpanList<T> out;
     if (!is_valid(tree) || !is_valid(ray)) return out;
-    detail::csg_spans(ray, tree, tree.root, out, m);
+    detail::csg_spans(ray, tree, out, m);
     return out;
 }
 

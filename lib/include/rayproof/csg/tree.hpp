@@ -23,9 +23,10 @@ struct CsgNode {
     std::uint32_t a = 0, b = 0; // leaf: a = primitive index; inner: child node indices (< own index)
 };
 
-/// Depth limit of a valid tree (a leaf has depth 1): recursion in evaluation is bounded by it.
-/// 64 levels hold any balanced tree and deep hand-written chains; deeper trees are rejected
-/// (is_valid is false: never hit) rather than risking the stack.
+/// Depth limit of a valid tree (a leaf has depth 1). 64 levels hold any balanced tree and deep
+/// hand-written chains; deeper trees are rejected (is_valid is false: never hit). Evaluation
+/// itself is bottom-up and iterative (csg/intersect.hpp), so the limit is a sanity rule shared
+/// with the oracle, not a stack guard.
 inline constexpr int csg_max_depth = 64;
 
 /// A CSG tree built bottom-up with add_leaf / add_operation; `root` is the last node added.
