@@ -75,3 +75,9 @@ rayproof_add_fuzzer(fuzz_slab
     LIBS rayproof::rayproof rayproof::oracle
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/slab" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/slab")
 
+# CSG trees of spheres and boxes (csg/*.hpp): contracts always, classification against the exact
+# CSG oracle as a statistic only (the library claims nothing exact for CSG).
+rayproof_add_fuzzer(fuzz_csg
+    SOURCES csg_fuzz.cpp
+    LIBS rayproof::rayproof rayproof::oracle
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/csg" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/csg")

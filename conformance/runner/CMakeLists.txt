@@ -9,6 +9,7 @@ configure_file(conformance_paths.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/conformance
 
 add_library(rayproof_conformance STATIC
   contracts.cpp
+  csg_conformance.cpp
   mesh_loading.cpp
   output.cpp
   planar_conformance.cpp

@@ -51,6 +51,10 @@ std::vector<ContractCheck> check_contracts(const Results& results)
                     count("holes", d.holes) + ", " + count("touch misses (allowed)", d.touch_misses));
             add(out, r, "t within t_error", d.bound_violations == 0, count("violations", d.bound_violations));
         }
+        // CSG (issue 4): nothing exact is claimed for the library's CSG (measured only); its span
+        // lists must always be well formed (csg/span.hpp).
+        if (r.family == "csg")
+            add(out, r, "csg: spans well formed", d.malformed_spans == 0, count("malformed span lists", d.malformed_spans));
         if (r.method == "robust" && r.family == "box_node")
             add(out, r, "conservative: no false misses", r.false_misses == 0, count("false misses", r.false_misses));
         if (r.method == "moller_trumbore" && mesh_family && r.family.size() > 7 &&

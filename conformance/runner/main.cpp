@@ -8,6 +8,7 @@
 
 #include "conformance_paths.hpp"
 #include "contracts.hpp"
+#include "csg_conformance.hpp"
 #include "output.hpp"
 #include "planar_conformance.hpp"
 #include "sphere_conformance.hpp"
@@ -30,7 +31,7 @@ int main(int argc, char** argv)
     app.add_option("--image-level", o.image_level, "Sphereflake level of the error image")->capture_default_str();
     app.add_option("--threads", o.threads, "Worker threads for the oracle passes")->capture_default_str();
     app.add_option("--min-time", o.min_timing_seconds, "Minimum seconds per timing loop")->capture_default_str();
-    app.add_option("--families", o.families, "Only these families (far_tiny grazing surface random degenerate flake flake_L<n> plane polygon triangle box mesh)")
+    app.add_option("--families", o.families, "Only these families (far_tiny grazing surface random degenerate flake flake_L<n> plane polygon triangle box mesh csg)")
         ->delimiter(',');
     app.add_option("--methods", o.methods, "Only these methods")->delimiter(',');
     app.add_option("--out", out_dir, "Directory for conformance.json/.csv, contract.json, stability.csv, error images");
@@ -58,6 +59,7 @@ int main(int argc, char** argv)
             return 2;
         }
         run_planar_conformance(o, meshes, res);
+        run_csg_conformance(o, res);
         const auto checks = check_contracts(res);
         print_table(std::cout, res);
         print_watertightness(std::cout, res);

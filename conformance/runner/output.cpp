@@ -184,6 +184,7 @@ void write_contract_json(const std::string& path, const Results& results, const 
         r["excluded_edge_on"] = d.excluded_edge_on;
         r["holes"] = d.holes;
         r["touch_misses"] = d.touch_misses;
+        r["malformed_spans"] = d.malformed_spans;
         r["max_bound_ulps"] = d.max_bound_ulps;
         j["rows"].push_back(r);
     }

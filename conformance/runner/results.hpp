@@ -31,6 +31,7 @@ struct Diagnostics {
                                          // at its closest exact contact (oracle degree != 0)
     std::uint64_t touch_misses = 0;      // mesh families: no hit, the closest exact contact only touches
                                          // (degree 0: silhouette edge or vertex); false misses, not holes
+    std::uint64_t malformed_spans = 0;   // csg family: csg_spans() lists that are not is_well_formed
     double max_bound_ulps = 0;          // largest t_error, in ULPs of the exact root
 };
 

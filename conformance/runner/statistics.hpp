@@ -52,6 +52,7 @@ inline void merge(Row& a, const Row& b)
     d.excluded_edge_on += e.excluded_edge_on;
     d.holes += e.holes;
     d.touch_misses += e.touch_misses;
+    d.malformed_spans += e.malformed_spans;
     d.max_bound_ulps = std::max(d.max_bound_ulps, e.max_bound_ulps);
 }
 

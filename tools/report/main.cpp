@@ -14,6 +14,7 @@
 
 #include "contracts.hpp"
 #include "conformance_paths.hpp"
+#include "csg_conformance.hpp"
 #include "output.hpp"
 #include "planar_conformance.hpp"
 #include "report_paths.hpp"
@@ -76,6 +77,7 @@ int main(int argc, char** argv)
         }
         Results res = run_sphere_conformance(o);
         run_planar_conformance(o, meshes, res);
+        run_csg_conformance(o, res);
         const auto checks = check_contracts(res);
         print_table(std::cout, res);
         print_watertightness(std::cout, res);
