@@ -11,8 +11,13 @@ endforeach()
 add_executable(rayproof_unit_tests ${RAYPROOF_UNIT_TEST_SOURCES})
 target_link_libraries(rayproof_unit_tests PRIVATE rayproof::rayproof Catch2::Catch2)
 rayproof_target_options(rayproof_unit_tests)
-# Test names contain no commas or brackets, so each discovered name is a valid Catch test spec.
+# Test names contain no brackets (unit_test_names_discoverable checks it): CatchAddTests escapes
+# commas and brackets for Catch, but an unbalanced bracket breaks CMake's list of names.
 catch_discover_tests(rayproof_unit_tests PROPERTIES LABELS unit)
+# Guard: a bracket in a test name would silently drop every later test from CTest.
+add_test(NAME unit_test_names_discoverable
+  COMMAND ${CMAKE_COMMAND} "-DTEST_EXECUTABLE=$<TARGET_FILE:rayproof_unit_tests>"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake")
 
 # ---- header self-containment ----------------------------------------------------------------
 # One generated TU per listed header, each including only that header (twice: include guard /

@@ -97,7 +97,7 @@ TEMPLATE_TEST_CASE("triangle: known hits, barycentrics, normal not flipped", "[t
     });
 }
 
-TEMPLATE_TEST_CASE("triangle: the interval (t_min, t_max]", "[triangle]", float, double)
+TEMPLATE_TEST_CASE("triangle: the half-open interval from t_min to t_max", "[triangle]", float, double)
 {
     using T = TestType;
     const Triangle<T> tri{v3<T>(0, 0, 0), v3<T>(4, 0, 0), v3<T>(0, 4, 0)};
