@@ -51,46 +51,16 @@
 #include <rayproof/sphere/naive.hpp>
 #include <rayproof/sphere/press.hpp>
 
+#include "fuzz_input.hpp"
 #include "csg_oracle.hpp"
 
 namespace {
 
 namespace ro = rayproof::oracle;
 using namespace rayproof;
-
-class Reader {
-public:
-    Reader(const std::uint8_t* d, std::size_t n) : d_(d), n_(n) {}
-    std::uint8_t u8() { return i_ < n_ ? d_[i_++] : 0; }
-    template <class T>
-    T raw()
-    {
-        unsigned char b[sizeof(T)] = {};
-        for (auto& x : b) x = u8();
-        T v;
-        std::memcpy(&v, b, sizeof(T));
-        return v;
-    }
-    double structured()
-    {
-        const auto m = static_cast<std::int16_t>(std::uint16_t(u8()) | std::uint16_t(u8()) << 8);
-        const auto e = static_cast<std::int8_t>(u8());
-        return std::ldexp(double(m), e);
-    }
-    /// A small dyadic m·2^(e+scale): int8 m, e in [-4, 3] (exact in float for |scale| <= 64).
-    double small(int scale)
-    {
-        const auto m = static_cast<std::int8_t>(u8());
-        const int e = int(u8() % 8) - 4;
-        return std::ldexp(double(m), e + scale);
-    }
-    /// The common scale exponent E in [-64, 63].
-    int scale() { return int(static_cast<std::int8_t>(u8())) / 2; }
-
-private:
-    const std::uint8_t* d_;
-    std::size_t n_, i_ = 0;
-};
+using fuzz::finite;
+using fuzz::nudge;
+using fuzz::Reader;
 
 enum class Mode { raw, structured, aimed };
 
@@ -180,14 +150,6 @@ CsgOp op_byte(Reader& r, unsigned bits)
     return static_cast<CsgOp>(r.u8());
 }
 
-template <class T>
-T nudge(T x, unsigned bits)
-{
-    if (bits == 1) return detail::next_up(x);
-    if (bits == 2) return detail::next_down(x);
-    return x;
-}
-
 /// The aimed ray: exactly (up to optional ULP nudges) through a box corner, edge midpoint or face
 /// centre, or a sphere pole, at t = k.
 template <class T>
@@ -244,7 +206,7 @@ Case<T> decode(Reader& r, Mode mode)
 {
     Case<T> c;
     c.mode = mode;
-    const int scale = mode == Mode::aimed ? r.scale() : 0;
+    const int scale = mode == Mode::aimed ? r.scale<float>() : 0; // E in [-64, 63] for both precisions
     const unsigned np = r.u8() % 9, nn = r.u8() % 17, flags = r.u8();
     for (unsigned i = 0; i < np; ++i) c.tree.primitives.push_back(primitive<T>(r, mode, scale, c.tree.primitives));
     if (nn == 0) {
@@ -359,12 +321,6 @@ struct Stats {
     }
 };
 Stats stats;
-
-template <class T>
-bool finite(T x)
-{
-    return std::abs(x) <= std::numeric_limits<T>::max();
-}
 
 template <class T>
 bool finite_values(const Case<T>& c)

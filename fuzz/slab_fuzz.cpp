@@ -40,67 +40,22 @@
 
 #include <rayproof/rayproof.hpp>
 
+#include "fuzz_input.hpp"
 #include "planar_oracle.hpp"
 
 namespace {
 
 namespace ro = rayproof::oracle;
 using namespace rayproof;
-
-class Reader {
-public:
-    Reader(const std::uint8_t* d, std::size_t n) : d_(d), n_(n) {}
-    std::uint8_t u8() { return i_ < n_ ? d_[i_++] : 0; }
-    template <class T>
-    T raw()
-    {
-        unsigned char b[sizeof(T)] = {};
-        for (auto& x : b) x = u8();
-        T v;
-        std::memcpy(&v, b, sizeof(T));
-        return v;
-    }
-    double structured()
-    {
-        const auto m = static_cast<std::int16_t>(std::uint16_t(u8()) | std::uint16_t(u8()) << 8);
-        const auto e = static_cast<std::int8_t>(u8());
-        return std::ldexp(double(m), e);
-    }
-    /// A small dyadic m·2^(e+scale): int8 m, e in [-4, 3] (exact in T for the scales below).
-    double small(int scale)
-    {
-        const auto m = static_cast<std::int8_t>(u8());
-        const int e = int(u8() % 8) - 4;
-        return std::ldexp(double(m), e + scale);
-    }
-    /// The common scale exponent E: in [-64, 63] for float, [-512, 508] for double (so that
-    /// exactly aimed double cases reach the wide and exact paths of over- and underflowing
-    /// products too).
-    template <class T>
-    int scale()
-    {
-        const int b = static_cast<std::int8_t>(u8());
-        return std::is_same_v<T, float> ? b / 2 : b * 4;
-    }
-
-private:
-    const std::uint8_t* d_;
-    std::size_t n_, i_ = 0;
-};
+using fuzz::finite;
+using fuzz::nudge;
+using fuzz::Reader;
 
 template <class T>
 struct Case {
     Ray<T> ray;
     Box<T> box;
 };
-
-template <class T>
-T nudge(T x, unsigned bits)
-{
-    if (bits == 1) return detail::next_up(x);
-    if (bits == 2) return detail::next_down(x);
-    return x;
-}
 
 /// Aimed mode: the ray passes exactly (up to the optional ULP nudges) through a corner, an edge
 /// midpoint or a face centre of the box at t = k.
@@ -207,12 +162,6 @@ template <class T>
     std::fprintf(stderr, "  hit: t %a  t_error %a  normal %a %a %a\n", double(h.t), double(h.t_error),
                  double(h.normal.x), double(h.normal.y), double(h.normal.z));
     fail(method, what, c);
-}
-
-template <class T>
-bool finite(T x)
-{
-    return std::abs(x) <= std::numeric_limits<T>::max();
 }
 
 /// The domain of box_method::Robust's conservative contract (box/robust.hpp).

@@ -21,37 +21,15 @@
 
 #include <rayproof/rayproof.hpp>
 
+#include "fuzz_input.hpp"
 #include "sphere_oracle.hpp"
 
 namespace {
 
 namespace ro = rayproof::oracle;
 using namespace rayproof;
-
-class Reader {
-public:
-    Reader(const std::uint8_t* d, std::size_t n) : d_(d), n_(n) {}
-    std::uint8_t u8() { return i_ < n_ ? d_[i_++] : 0; }
-    template <class T>
-    T raw()
-    {
-        unsigned char b[sizeof(T)] = {};
-        for (auto& x : b) x = u8();
-        T v;
-        std::memcpy(&v, b, sizeof(T));
-        return v;
-    }
-    double structured()
-    {
-        const auto m = static_cast<std::int16_t>(std::uint16_t(u8()) | std::uint16_t(u8()) << 8);
-        const auto e = static_cast<std::int8_t>(u8());
-        return std::ldexp(double(m), e);
-    }
-
-private:
-    const std::uint8_t* d_;
-    std::size_t n_, i_ = 0;
-};
+using fuzz::finite;
+using fuzz::Reader;
 
 template <class T>
 struct Case {
@@ -85,12 +63,6 @@ template <class T>
                  double(c.sphere.center.y), double(c.sphere.center.z), double(c.sphere.radius), double(c.ray.t_min),
                  double(c.ray.t_max));
     std::abort();
-}
-
-template <class T>
-bool finite(T x)
-{
-    return std::abs(x) <= std::numeric_limits<T>::max();
 }
 
 template <class T>
