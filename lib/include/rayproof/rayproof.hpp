@@ -1,10 +1,12 @@
 // rayproof/rayproof.hpp — everything.
 #pragma once
 
+#include "rayproof/bezier/intersect.hpp"
 #include "rayproof/bounding_sphere.hpp"
 #include "rayproof/box/intersect.hpp"
 #include "rayproof/camera.hpp"
 #include "rayproof/config.hpp"
+#include "rayproof/csg/intersect.hpp"
 #include "rayproof/hit.hpp"
 #include "rayproof/mesh/bounding_box.hpp"
 #include "rayproof/mesh/intersect.hpp"
@@ -12,8 +14,11 @@
 #include "rayproof/polygon/intersect.hpp"
 #include "rayproof/polygon/make_polygon.hpp"
 #include "rayproof/polyhedron/intersect.hpp"
+#include "rayproof/quadric/intersect.hpp"
 #include "rayproof/ray.hpp"
 #include "rayproof/scene/sphereflake.hpp"
+#include "rayproof/scene/teapot.hpp"
 #include "rayproof/sphere/intersect.hpp"
 #include "rayproof/sphere/sphere.hpp"
+#include "rayproof/torus/intersect.hpp"
 #include "rayproof/triangle/intersect.hpp"
