@@ -1,5 +1,6 @@
 // conformance/cases/csg_cases.hpp — the "csg" case family: random CSG trees of spheres and boxes
-// with exact coincidences, and rays aimed at their decision boundaries.
+// with exact coincidences, and rays aimed at their decision boundaries; and its curved-leaf part
+// (csg_curved_cases: quadrics, infinite cylinders, ellipsoids, plane half-spaces).
 //
 // Deterministic for a seed (one random draw per statement: argument evaluation order is
 // unspecified). Every primitive value is a small dyadic m/8 times a power-of-two scale, exact in
@@ -383,6 +384,152 @@ std::vector<CsgCase<T>> csg_cases(std::size_t n, std::uint64_t seed)
             r = g;
         }
         k.ray = *r;
+        out.push_back(k);
+    }
+    return out;
+}
+
+/// n cases of the curved-leaf part of the csg family (issue 4): trees of 2..6 leaves mixing
+/// spheres, boxes, ellipsoids, infinite cylinders (axis-aligned or diagonal), general quadrics —
+/// plane half-spaces on box faces (exactly coincident faces), spheres written as quadrics equal to
+/// a sphere or ellipsoid leaf (exactly coincident surfaces), one- and two-sheet hyperboloids and
+/// double cones (unbounded: spans to ±inf) — and about 3% finite (open) cylinders, which are not
+/// solids and contribute no span. Every value is a small dyadic times a power-of-two scale (exact
+/// in float). Rays: random toward a leaf (random kind), axis-parallel on the grid (axis kind:
+/// A = 0 for the cylinders and the planes), or from a point of a plane half-space's face
+/// (on_surface kind). Tori are not generated: the CSG oracle has no exact torus leaf
+/// (csg_oracle.hpp). Deterministic for a seed (a separate stream from csg_cases).
+template <class T>
+std::vector<CsgCase<T>> csg_curved_cases(std::size_t n, std::uint64_t seed)
+{
+    using namespace detail_csg;
+    Rng rng(sub_seed(seed, 43));
+    std::vector<CsgCase<T>> out;
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        CsgCase<T> k;
+        const double s = std::ldexp(1.0, int(rng.below(21)) - 10);
+        const int leaves = 2 + int(rng.below(5));
+        std::vector<std::uint32_t> pool;
+        std::vector<Vec3<double>> centres; // where the random rays aim
+        std::vector<Prim> solids;          // spheres and boxes, for exact coincidences
+        Vec3<double> face_origin(0);
+        bool have_face = false;
+        for (int j = 0; j < leaves; ++j) {
+            const std::uint64_t what = rng.below(100);
+            if (what < 20) { // sphere or box
+                const Prim p = rng.coin() ? fresh_sphere(rng, s) : fresh_box(rng, s);
+                solids.push_back(p);
+                if (p.sphere) pool.push_back(k.shape.add_leaf(Sphere<T>{to_t<T>(p.c), static_cast<T>(p.r)}));
+                else pool.push_back(k.shape.add_leaf(Box<T>{to_t<T>(p.lo), to_t<T>(p.hi)}));
+                centres.push_back(p.sphere ? p.c : 0.5 * (p.lo + p.hi));
+            } else if (what < 38) { // ellipsoid (a third of them a sphere: radii equal)
+                const Vec3<double> c = s * grid_point(rng, -8, 8);
+                Vec3<double> r;
+                const bool round = rng.below(3) == 0;
+                const double r0 = s * grid(rng, 3, 12);
+                for (int a = 0; a < 3; ++a) r[a] = round ? r0 : s * grid(rng, 3, 12);
+                pool.push_back(k.shape.add_leaf(Ellipsoid<T>{to_t<T>(c), to_t<T>(r)}));
+                centres.push_back(c);
+                if (round) {
+                    Prim p;
+                    p.sphere = true;
+                    p.c = c;
+                    p.r = r0;
+                    solids.push_back(p);
+                }
+            } else if (what < 56) { // cylinder: infinite, 3% of all leaves finite
+                const Vec3<double> b = s * grid_point(rng, -8, 8);
+                Vec3<double> ax(0);
+                const std::uint64_t how = rng.below(4);
+                if (how < 3) ax[int(how)] = s * grid(rng, 4, 16) * (rng.coin() ? 1 : -1);
+                else ax = s * Vec3<double>(1, 1, rng.coin() ? 0 : 1);
+                const double r = s * grid(rng, 2, 10);
+                const bool finite = rng.below(6) == 0;
+                pool.push_back(k.shape.add_leaf(Cylinder<T>{to_t<T>(b), to_t<T>(ax), static_cast<T>(r), finite}));
+                centres.push_back(b);
+            } else if (what < 76) { // a plane half-space, on a box face when there is a box
+                Quadric<T> q;
+                const int a = int(rng.below(3));
+                const bool upper = rng.coin(); // inside is p_a < h (upper) or p_a > h
+                double h = s * grid(rng, -8, 8);
+                for (const Prim& p : solids)
+                    if (!p.sphere && rng.coin()) h = upper ? p.hi[a] : p.lo[a];
+                q.b[a] = upper ? T(0.5) : T(-0.5);
+                q.c = static_cast<T>(upper ? -h : h);
+                pool.push_back(k.shape.add_leaf(q));
+                face_origin = s * grid_point(rng, -8, 8);
+                face_origin[a] = h;
+                have_face = true;
+            } else if (what < 88) { // a sphere as a quadric, equal to a sphere leaf if possible
+                Vec3<double> c = s * grid_point(rng, -8, 8);
+                double r = s * grid(rng, 3, 12);
+                for (const Prim& p : solids)
+                    if (p.sphere && rng.coin()) {
+                        c = p.c;
+                        r = p.r;
+                    }
+                Quadric<T> q;
+                q.qxx = q.qyy = q.qzz = T(1);
+                q.b = to_t<T>(-c);
+                q.c = static_cast<T>(glm::dot(c, c) - r * r);
+                pool.push_back(k.shape.add_leaf(q));
+                centres.push_back(c);
+            } else { // unbounded: one-sheet / two-sheet hyperboloid or double cone about axis a
+                const int a = int(rng.below(3));
+                const Vec3<double> c = s * grid_point(rng, -4, 4);
+                const std::uint64_t how = rng.below(3);
+                const double k2 = s * s * grid(rng, 4, 32) * (how == 2 ? 0.0 : 1.0);
+                Quadric<T> q;
+                Vec3<double> diag(1);
+                diag[a] = -1;
+                if (how == 1) diag = -diag; // two sheets: -x² - y² + z² - k < 0 between them
+                q.qxx = static_cast<T>(diag.x);
+                q.qyy = static_cast<T>(diag.y);
+                q.qzz = static_cast<T>(diag.z);
+                q.b = to_t<T>(-diag * c);
+                q.c = static_cast<T>(glm::dot(diag * c, c) - k2);
+                pool.push_back(k.shape.add_leaf(q));
+                centres.push_back(c);
+            }
+        }
+        while (pool.size() > 1) {
+            const std::size_t ia = rng.below(pool.size());
+            const std::uint32_t a = pool[ia];
+            pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(ia));
+            const std::size_t ib = rng.below(pool.size());
+            const std::uint64_t which = rng.below(4);
+            const CsgOp op = which < 2 ? CsgOp::union_ : which == 2 ? CsgOp::intersection : CsgOp::difference;
+            pool[ib] = k.shape.add_operation(op, a, pool[ib]);
+        }
+        // ---- ray ---------------------------------------------------------------------------------
+        const std::uint64_t rk = rng.below(4);
+        Ray<T> g;
+        if (rk == 0) { // axis-parallel on the grid
+            k.kind = CsgRayKind::axis;
+            const int a = int(rng.below(3));
+            const double dir = rng.coin() ? 1.0 : -1.0;
+            Vec3<double> o = s * grid_point(rng, -12, 12);
+            o[a] = -dir * s * 8;
+            Vec3<double> d(0);
+            d[a] = dir;
+            g.origin = to_t<T>(o);
+            g.direction = to_t<T>(d);
+            signed_zeros(rng, g.direction);
+        } else if (rk == 1 && have_face) { // from a point of a half-space's face, t_min = 0
+            k.kind = CsgRayKind::on_surface;
+            g.origin = to_t<T>(face_origin);
+            g.direction = to_t<T>(rng.unit_vector());
+        } else {
+            k.kind = CsgRayKind::random;
+            const Vec3<double> o = s * 6.0 * rng.unit_vector();
+            const Vec3<double> c = centres.empty() ? Vec3<double>(0) : centres[rng.below(centres.size())];
+            const Vec3<double> target = c + s * rng.in_box(-0.75, 0.75);
+            g.origin = to_t<T>(o);
+            g.direction = to_t<T>(target - o);
+            if (rng.below(8) == 0) g.t_min = -std::numeric_limits<T>::infinity();
+        }
+        k.ray = g;
         out.push_back(k);
     }
     return out;

@@ -34,6 +34,36 @@ CsgPrimitiveInput csg_box(const Point3& lo, const Point3& hi)
     return p;
 }
 
+CsgPrimitiveInput csg_quadric(const QuadricInput& q)
+{
+    CsgPrimitiveInput p;
+    p.kind = CsgPrimitiveKind::quadric;
+    p.quadric = q;
+    return p;
+}
+
+CsgPrimitiveInput csg_cylinder(const CylinderInput& c)
+{
+    CsgPrimitiveInput p;
+    p.kind = CsgPrimitiveKind::cylinder;
+    p.cylinder = c;
+    return p;
+}
+
+CsgPrimitiveInput csg_ellipsoid(const EllipsoidInput& e)
+{
+    CsgPrimitiveInput p;
+    p.kind = CsgPrimitiveKind::ellipsoid;
+    p.ellipsoid = e;
+    return p;
+}
+
+int compare(const CsgSpanEnd& a, const CsgSpanEnd& b)
+{
+    if (a.infinity != 0 || b.infinity != 0) return a.infinity < b.infinity ? -1 : a.infinity > b.infinity ? 1 : 0;
+    return compare(a.t, b.t);
+}
+
 std::uint32_t CsgInput::add_leaf(const CsgPrimitiveInput& p)
 {
     primitives.push_back(p);
@@ -118,6 +148,50 @@ void box_span(const RayInput& ray, const CsgPrimitiveInput& bx, std::uint32_t pr
     out.push_back(sp);
 }
 
+// The exact spans of f < 0 for one exact quadratic (rule "quadric, cylinder, ellipsoid").
+void quadratic_spans(const RayQuadratic& k, std::uint32_t primitive, std::vector<CsgSpan>& out)
+{
+    const auto end = [&](int inf, const ExactRoot& t = ExactRoot()) { return CsgSpanEnd{t, primitive, inf}; };
+    const auto whole = [&] { out.push_back(CsgSpan{end(-1), end(1)}); };
+    const int sa = detail::sgn(k.a);
+    if (sa == 0) {
+        const int sb = detail::sgn(k.b);
+        if (sb == 0) {
+            if (detail::sgn(k.c) < 0) whole();
+            return;
+        }
+        const ExactRoot root(-k.c / (Gmpq(2) * k.b));
+        if (sb > 0) out.push_back(CsgSpan{end(-1), end(0, root)});
+        else out.push_back(CsgSpan{end(0, root), end(1)});
+        return;
+    }
+    const Gmpq disc = k.b * k.b - k.a * k.c;
+    const int sd = detail::sgn(disc);
+    if (sd <= 0) {
+        if (sa < 0) whole(); // f <= 0 everywhere (one touching point at most: regularised away)
+        return;
+    }
+    const Gmpq x = -k.b / k.a, rad = disc / (k.a * k.a);
+    const ExactRoot lo = ExactRoot::quadratic(x, -1, rad), hi = ExactRoot::quadratic(x, 1, rad);
+    if (sa > 0) {
+        out.push_back(CsgSpan{end(0, lo), end(0, hi)});
+    } else {
+        out.push_back(CsgSpan{end(-1), end(0, lo)});
+        out.push_back(CsgSpan{end(0, hi), end(1)});
+    }
+}
+
+void quadric_span(const RayInput& ray, const CsgPrimitiveInput& p, std::uint32_t primitive, std::vector<CsgSpan>& out)
+{
+    if (p.kind == CsgPrimitiveKind::quadric) {
+        if (is_valid(p.quadric)) quadratic_spans(ray_quadratic(ray, p.quadric), primitive, out);
+    } else if (p.kind == CsgPrimitiveKind::cylinder) {
+        if (!p.cylinder.finite && is_valid(p.cylinder)) quadratic_spans(ray_quadratic(ray, p.cylinder), primitive, out);
+    } else if (is_valid(p.ellipsoid)) {
+        quadratic_spans(ray_quadratic(ray, p.ellipsoid), primitive, out);
+    }
+}
+
 // ---- tree ------------------------------------------------------------------------------------
 
 class Evaluator {
@@ -155,6 +229,18 @@ void check_tree_precision(const CsgInput& tree, Precision precision)
         if (p.kind == CsgPrimitiveKind::sphere) {
             const double v[4] = {p.center[0], p.center[1], p.center[2], p.radius};
             detail::check_precision(v, 4, precision);
+        } else if (p.kind == CsgPrimitiveKind::quadric) {
+            const QuadricInput& q = p.quadric;
+            const double v[10] = {q.qxx, q.qyy, q.qzz, q.qxy, q.qxz, q.qyz, q.b[0], q.b[1], q.b[2], q.c};
+            detail::check_precision(v, 10, precision);
+        } else if (p.kind == CsgPrimitiveKind::cylinder) {
+            const CylinderInput& c = p.cylinder;
+            const double v[7] = {c.base[0], c.base[1], c.base[2], c.axis[0], c.axis[1], c.axis[2], c.radius};
+            detail::check_precision(v, 7, precision);
+        } else if (p.kind == CsgPrimitiveKind::ellipsoid) {
+            const EllipsoidInput& e = p.ellipsoid;
+            const double v[6] = {e.center[0], e.center[1], e.center[2], e.radii[0], e.radii[1], e.radii[2]};
+            detail::check_precision(v, 6, precision);
         } else {
             const double v[6] = {p.lo[0], p.lo[1], p.lo[2], p.hi[0], p.hi[1], p.hi[2]};
             detail::check_precision(v, 6, precision);
@@ -188,8 +274,8 @@ bool is_valid(const CsgInput& tree)
 bool is_well_formed(const std::vector<CsgSpan>& spans)
 {
     for (std::size_t i = 0; i < spans.size(); ++i) {
-        if (compare(spans[i].in.t, spans[i].out.t) >= 0) return false;
-        if (i > 0 && compare(spans[i - 1].out.t, spans[i].in.t) >= 0) return false;
+        if (compare(spans[i].in, spans[i].out) >= 0) return false;
+        if (i > 0 && compare(spans[i - 1].out, spans[i].in) >= 0) return false;
     }
     return true;
 }
@@ -200,7 +286,8 @@ std::vector<CsgSpan> primitive_spans(const RayInput& ray, const CsgPrimitiveInpu
     std::vector<CsgSpan> out;
     if (!is_valid(ray)) return out;
     if (p.kind == CsgPrimitiveKind::sphere) sphere_span(ray, p, primitive, out);
-    else box_span(ray, p, primitive, out);
+    else if (p.kind == CsgPrimitiveKind::box) box_span(ray, p, primitive, out);
+    else quadric_span(ray, p, primitive, out);
     return out;
 }
 
@@ -224,7 +311,7 @@ std::vector<CsgSpan> combine_spans(const std::vector<CsgSpan>& a, const std::vec
         int c = 0; // sign of (a's end - b's end) when both are pending
         if (ia >= na) c = 1;
         else if (ib >= nb) c = -1;
-        else c = compare(end_of(a, ia).t, end_of(b, ib).t);
+        else c = compare(end_of(a, ia), end_of(b, ib));
         const CsgSpanEnd* ea = nullptr;
         const CsgSpanEnd* eb = nullptr;
         if (c <= 0) {
@@ -266,8 +353,8 @@ CsgAnswer solve_csg(const RayInput& ray, const CsgInput& tree, Precision precisi
     if (detail::clamp_ray(ray, precision, t0, t1) != detail::RayState::ok) return answer; // empty (t_min', t_max']
     for (const CsgSpan& s : answer.spans)
         for (const CsgSpanEnd* e : {&s.in, &s.out}) {
-            if (compare(e->t, t1) > 0) return answer; // sorted: nothing later qualifies
-            if (compare(e->t, t0) > 0) {
+            if (e->infinity > 0 || (e->infinity == 0 && compare(e->t, t1) > 0)) return answer; // sorted
+            if (e->infinity == 0 && compare(e->t, t0) > 0) {
                 answer.verdict = CsgVerdict::hit;
                 answer.t = e->t;
                 answer.primitive = e->primitive;

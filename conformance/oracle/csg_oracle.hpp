@@ -1,5 +1,6 @@
-// conformance/oracle/csg_oracle.hpp — the exact oracle for CSG trees of spheres and boxes
-// (issue 4): exact span lists from exact primitive roots, combined by rayproof's sweep.
+// conformance/oracle/csg_oracle.hpp — the exact oracle for CSG trees of spheres, boxes, general
+// quadrics, infinite cylinders and ellipsoids (issue 4): exact span lists from exact primitive
+// roots, combined by rayproof's sweep.
 //
 // Independent of lib/, in the style of sphere_oracle.hpp and planar_oracle.hpp: every decision is
 // exact, every reported parameter is an ExactRoot x + s·sqrt(r) (sphere roots irrational in
@@ -24,6 +25,21 @@
 //             otherwise; entry = max of the nears, exit = min of the fars; a span iff
 //             entry < exit (a line touching the box in one point or along nothing: no span); an
 //             empty box (lo_k > hi_k or NaN) or a non-finite bound: no span.
+//   quadric,  the exact quadratic f(t) = a t² + 2 b t + c of quadric_oracle.hpp (ray_quadratic;
+//   cylinder, positive multiples of the library's f, so "inside is f < 0" is kept), D = b² - a c:
+//   ellipsoid a != 0, D > 0: roots x ∓ sqrt(r) (x = -b/a, r = D/a²); a > 0: [lo, hi]; a < 0:
+//             (-inf, lo] and [hi, +inf). D = 0: a > 0 nothing (tangent), a < 0 the whole line
+//             (regularised). D < 0: the whole line iff a < 0. a = 0: b != 0 a half-line at
+//             -c/(2b) ((-inf, root] for b > 0, [root, +inf) for b < 0); b = 0: the whole line iff
+//             c < 0. Infinite ends are flagged (CsgSpanEnd::infinity), never surfaces. A FINITE
+//             cylinder (an open tube, not a solid) gives no span; an invalid shape (the rules of
+//             quadric_oracle.hpp) gives no span. The library's range limits (an overflowed
+//             discriminant or coefficient) are not reproduced: those are the library's misses.
+//   torus     not a leaf kind here: the certified torus roots (torus_oracle.hpp) compare exactly
+//             with rationals and quadratic irrationals but not with roots of another quartic
+//             (two overlapping enclosures of different tori cannot be ordered or proven equal
+//             without a resultant), so a coincident-surface tie between two tori could not be
+//             decided exactly. Torus leaves are judged by the fuzz target and the unit tests.
 //   sweep     combine() of combine.hpp on exact ends: the smallest pending end t (exact
 //             comparison), every end at exactly t applied to both operands before the result's
 //             state is evaluated (regularised: touching spans merge, zero-length results vanish);
@@ -46,6 +62,7 @@
 #include <vector>
 
 #include "planar_oracle.hpp"
+#include "quadric_oracle.hpp"
 #include "sphere_oracle.hpp"
 
 namespace rayproof::oracle {
@@ -55,22 +72,32 @@ namespace rayproof::oracle {
 enum class CsgOperation : unsigned char { union_ = 0, intersection = 1, difference = 2 };
 
 /// The leaf solids.
-enum class CsgPrimitiveKind : unsigned char { sphere, box };
+enum class CsgPrimitiveKind : unsigned char { sphere, box, quadric, cylinder, ellipsoid };
 
-/// One leaf solid: a sphere (center, radius) or a closed box [lo, hi]; the other kind's fields
-/// are ignored. Every value is used exactly as the double given.
+/// One leaf solid: a sphere (center, radius), a closed box [lo, hi], a quadric solid f < 0, a
+/// cylinder (infinite: a solid; finite: no span) or an ellipsoid; the other kinds' fields are
+/// ignored. Every value is used exactly as the double given.
 struct CsgPrimitiveInput {
     CsgPrimitiveKind kind = CsgPrimitiveKind::sphere;
     double center[3] = {0, 0, 0};
     double radius = 0;
     double lo[3] = {0, 0, 0};
     double hi[3] = {0, 0, 0};
+    QuadricInput quadric{};
+    CylinderInput cylinder{};
+    EllipsoidInput ellipsoid{};
 };
 
 /// The sphere |p - center| = radius as a leaf.
 CsgPrimitiveInput csg_sphere(const Point3& center, double radius);
 /// The closed box [lo, hi] as a leaf.
 CsgPrimitiveInput csg_box(const Point3& lo, const Point3& hi);
+/// The quadric solid f < 0 as a leaf (possibly unbounded).
+CsgPrimitiveInput csg_quadric(const QuadricInput& q);
+/// The cylinder as a leaf (finite: never a span).
+CsgPrimitiveInput csg_cylinder(const CylinderInput& c);
+/// The solid ellipsoid as a leaf.
+CsgPrimitiveInput csg_ellipsoid(const EllipsoidInput& e);
 
 /// A node: a leaf (a = primitive index; op and b ignored) or `a op b` of two child nodes.
 struct CsgNodeInput {
@@ -95,10 +122,16 @@ struct CsgInput {
 };
 
 /// One exact span end: the ray parameter and the primitive (index in CsgInput::primitives).
+/// infinity = -1 / +1: the end is -inf / +inf (an unbounded quadric; t is then unused, 0) — below
+/// / above every finite end, equal to an infinite end of the same sign; never a surface.
 struct CsgSpanEnd {
     ExactRoot t;
     std::uint32_t primitive = 0;
+    int infinity = 0;
 };
+
+/// Exact three-way comparison of two span ends (infinite ends included).
+int compare(const CsgSpanEnd& a, const CsgSpanEnd& b);
 
 /// The closed parameter interval [in.t, out.t] of the ray's line inside a solid.
 struct CsgSpan {

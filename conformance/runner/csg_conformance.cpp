@@ -1,10 +1,13 @@
 // conformance/runner/csg_conformance.cpp — family "csg": the library's CSG evaluation (Roth 1982
-// span lists, csg/intersect.hpp) against the exact CSG oracle, per precision and sphere method.
+// span lists, csg/intersect.hpp) against the exact CSG oracle, per precision and sphere method;
+// trees of spheres and boxes plus a quarter as many with curved leaves (quadrics, infinite
+// cylinders, ellipsoids: the library's default quadric method in every row).
 #include "csg_conformance.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -55,8 +58,27 @@ ro::CsgInput tree_input(const CsgTree<T>& tree)
         std::visit(
             [&](const auto& s) {
                 using P = std::decay_t<decltype(s)>;
-                if constexpr (std::is_same_v<P, Sphere<T>>) in.primitives.push_back(ro::csg_sphere(point(s.center), double(s.radius)));
-                else in.primitives.push_back(ro::csg_box(point(s.lo), point(s.hi)));
+                if constexpr (std::is_same_v<P, Sphere<T>>) {
+                    in.primitives.push_back(ro::csg_sphere(point(s.center), double(s.radius)));
+                } else if constexpr (std::is_same_v<P, Box<T>>) {
+                    in.primitives.push_back(ro::csg_box(point(s.lo), point(s.hi)));
+                } else if constexpr (std::is_same_v<P, Quadric<T>>) {
+                    in.primitives.push_back(ro::csg_quadric(ro::QuadricInput{
+                        double(s.qxx), double(s.qyy), double(s.qzz), double(s.qxy), double(s.qxz), double(s.qyz),
+                        {double(s.b.x), double(s.b.y), double(s.b.z)}, double(s.c)}));
+                } else if constexpr (std::is_same_v<P, Cylinder<T>>) {
+                    in.primitives.push_back(ro::csg_cylinder(ro::CylinderInput{
+                        {double(s.base.x), double(s.base.y), double(s.base.z)},
+                        {double(s.axis.x), double(s.axis.y), double(s.axis.z)}, double(s.radius), s.finite}));
+                } else if constexpr (std::is_same_v<P, Ellipsoid<T>>) {
+                    in.primitives.push_back(ro::csg_ellipsoid(ro::EllipsoidInput{
+                        {double(s.center.x), double(s.center.y), double(s.center.z)},
+                        {double(s.radii.x), double(s.radii.y), double(s.radii.z)}}));
+                } else {
+                    // Torus<T>: no exact torus leaf in the CSG oracle (csg_oracle.hpp); the csg
+                    // cases never generate one.
+                    throw std::invalid_argument("csg conformance: torus leaves have no exact CSG oracle");
+                }
             },
             p);
     for (const CsgNode& n : tree.nodes)
@@ -195,9 +217,15 @@ void run_precision(const Options& o, Results& res)
 {
     if (o.verbose) std::fprintf(stderr, "[conformance] %s csg\n", precision_name<T>());
     const std::size_t n = std::max<std::size_t>(1, std::size_t(100000 * o.scale));
-    const std::vector<rc::CsgCase<T>> cases = rc::csg_cases<T>(n, o.seed);
-    std::vector<CsgExact> exact(n);
-    parallel_for(n, o.threads, [&](std::size_t b, std::size_t e, int) {
+    // Spheres and boxes (n cases), then trees with curved leaves (n/4 more; issue 4).
+    std::vector<rc::CsgCase<T>> cases = rc::csg_cases<T>(n, o.seed);
+    {
+        std::vector<rc::CsgCase<T>> curved = rc::csg_curved_cases<T>(std::max<std::size_t>(1, n / 4), o.seed);
+        cases.insert(cases.end(), curved.begin(), curved.end());
+    }
+    const std::size_t total_cases = cases.size();
+    std::vector<CsgExact> exact(total_cases);
+    parallel_for(total_cases, o.threads, [&](std::size_t b, std::size_t e, int) {
         for (std::size_t i = b; i < e; ++i) {
             const ro::CsgAnswer a = ro::solve_csg(ray_input(cases[i].ray), tree_input(cases[i].shape), precision_of<T>());
             CsgExact& x = exact[i];

@@ -299,3 +299,270 @@ TEMPLATE_TEST_CASE("regression: shared subtrees are evaluated once", "[csg][regr
     REQUIRE(hu);
     CHECK(hu->t == T(3));
 }
+
+// ---- curved leaves: quadrics, infinite cylinders, ellipsoids, tori (issue 4) ------------------
+// Every expected value below is exact (integers or their halves); the leaf methods are measured
+// only, so t is checked within a few ULP (kCurvedUlp) and the span structure exactly.
+
+namespace {
+
+constexpr std::uint64_t kCurvedUlp = 4;
+
+template <class T>
+void check_span(const Span<T>& s, T in, T out, std::uint32_t pin, std::uint32_t pout)
+{
+    CHECK_THAT(s.in.t, Catch::Matchers::WithinULP(in, kCurvedUlp));
+    CHECK_THAT(s.out.t, Catch::Matchers::WithinULP(out, kCurvedUlp));
+    CHECK(s.in.primitive == pin);
+    CHECK(s.out.primitive == pout);
+}
+
+template <class T>
+bool near_vec(const Vec3<T>& a, const Vec3<T>& b)
+{
+    const T tol = T(16) * std::numeric_limits<T>::epsilon();
+    return std::abs(a.x - b.x) <= tol && std::abs(a.y - b.y) <= tol && std::abs(a.z - b.z) <= tol;
+}
+
+template <class T>
+Quadric<T> half_space(Vec3<T> b, T c) // f = 2 b·p + c < 0
+{
+    Quadric<T> q;
+    q.b = b;
+    q.c = c;
+    return q;
+}
+
+} // namespace
+
+TEMPLATE_TEST_CASE("csg curved: a torus minus a sphere", "[csg][curved]", float, double)
+{
+    using T = TestType;
+    // Torus R = 4, r = 1 about z; the x axis crosses it at x = -5, -3, 3, 5 (t = 5, 7, 13, 15).
+    // The ball |p - (-4,0,0)| <= 1/2 bites [5.5, 6.5] out of the first tube crossing.
+    CsgTree<T> tree;
+    const auto a = tree.add_leaf(Torus<T>{Vec3<T>(0, 0, 0), Vec3<T>(0, 0, 1), T(4), T(1)});
+    const auto b = tree.add_leaf(Sphere<T>{Vec3<T>(-4, 0, 0), T(0.5)});
+    tree.add_operation(CsgOp::difference, a, b);
+    Ray<T> r = ray<T>(Vec3<T>(-10, 0, 0), Vec3<T>(1, 0, 0));
+    const SpanList<T> s = csg_spans(r, tree);
+    REQUIRE(s.size() == 3);
+    CHECK(is_well_formed(s));
+    check_span(s[0], T(5), T(5.5), 0, 1);
+    check_span(s[1], T(6.5), T(7), 1, 0);
+    check_span(s[2], T(13), T(15), 0, 0);
+    CHECK(near_vec(s[0].in.normal, Vec3<T>(-1, 0, 0)));
+    CHECK(near_vec(s[0].out.normal, Vec3<T>(1, 0, 0))); // the bite's entry normal (-x) negated
+    CHECK(near_vec(s[1].in.normal, Vec3<T>(-1, 0, 0)));
+    CHECK(near_vec(s[1].out.normal, Vec3<T>(1, 0, 0))); // inner equator of the tube
+    r.t_min = T(5.25);
+    const auto h = intersect(r, tree);
+    REQUIRE(h);
+    CHECK_THAT(h->t, Catch::Matchers::WithinULP(T(5.5), kCurvedUlp));
+    CHECK(h->primitive == 1);
+    CHECK(occluded(r, tree));
+    // Over the top of the tube (z = 1): two tangent double roots, no volume, no span; the plain
+    // torus query still reports the touch.
+    const Ray<T> top = ray<T>(Vec3<T>(-10, 0, 1), Vec3<T>(1, 0, 0));
+    CsgTree<T> lone;
+    lone.add_leaf(Torus<T>{Vec3<T>(0, 0, 0), Vec3<T>(0, 0, 1), T(4), T(1)});
+    CHECK(csg_spans(top, lone).empty());
+    CHECK_FALSE(intersect(top, lone));
+    CHECK(intersect(top, Torus<T>{Vec3<T>(0, 0, 0), Vec3<T>(0, 0, 1), T(4), T(1)}));
+}
+
+TEMPLATE_TEST_CASE("csg curved: an ellipsoid intersected with an infinite cylinder", "[csg][curved]", float, double)
+{
+    using T = TestType;
+    CsgTree<T> tree;
+    const auto a = tree.add_leaf(Ellipsoid<T>{Vec3<T>(0, 0, 0), Vec3<T>(4, 2, 2)});
+    const auto b = tree.add_leaf(Cylinder<T>{Vec3<T>(0, 0, 0), Vec3<T>(0, 0, 3), T(1), false});
+    tree.add_operation(CsgOp::intersection, a, b);
+    // Across the axis: ellipsoid x in [-4, 4], cylinder x in [-1, 1].
+    SpanList<T> s = csg_spans(ray<T>(Vec3<T>(-10, 0, 0), Vec3<T>(1, 0, 0)), tree);
+    REQUIRE(s.size() == 1);
+    check_span(s[0], T(9), T(11), 1, 1);
+    CHECK(near_vec(s[0].in.normal, Vec3<T>(-1, 0, 0)));
+    // Along the axis (A = |d⊥|² = 0 exactly, origin inside): the cylinder is the whole line, the
+    // ellipsoid's z in [-2, 2] decides.
+    s = csg_spans(ray<T>(Vec3<T>(0, 0, -10), Vec3<T>(0, 0, 1)), tree);
+    REQUIRE(s.size() == 1);
+    check_span(s[0], T(8), T(12), 0, 0);
+    CHECK(near_vec(s[0].in.normal, Vec3<T>(0, 0, -1)));
+    // Parallel to the axis outside the tube: nothing.
+    CHECK(csg_spans(ray<T>(Vec3<T>(3, 0, -10), Vec3<T>(0, 0, 1)), tree).empty());
+    // The cylinder alone along its axis: one span (-inf, +inf), never a surface.
+    CsgTree<T> tube;
+    tube.add_leaf(Cylinder<T>{Vec3<T>(0, 0, 0), Vec3<T>(0, 0, 3), T(1), false});
+    s = csg_spans(ray<T>(Vec3<T>(0.5, 0, -10), Vec3<T>(0, 0, 1)), tube);
+    REQUIRE(s.size() == 1);
+    CHECK(s[0].in.t == -std::numeric_limits<T>::infinity());
+    CHECK(s[0].out.t == std::numeric_limits<T>::infinity());
+    CHECK(is_well_formed(s));
+    CHECK_FALSE(intersect(ray<T>(Vec3<T>(0.5, 0, -10), Vec3<T>(0, 0, 1)), tube));
+}
+
+TEMPLATE_TEST_CASE("csg curved: coincident quadric surfaces in a union and a difference", "[csg][curved]", float, double)
+{
+    using T = TestType;
+    // The same sphere of radius 2 twice: as a general quadric x² + y² + z² - 4 and as an
+    // ellipsoid with radii 2. Both give exactly [8, 12] along the x axis from -10.
+    Quadric<T> q;
+    q.qxx = q.qyy = q.qzz = T(1);
+    q.c = T(-4);
+    const Ellipsoid<T> e{Vec3<T>(0, 0, 0), Vec3<T>(2, 2, 2)};
+    const Ray<T> r = ray<T>(Vec3<T>(-10, 0, 0), Vec3<T>(1, 0, 0));
+    for (int left = 0; left < 2; ++left) {
+        CsgTree<T> tree;
+        const auto a = left == 0 ? tree.add_leaf(q) : tree.add_leaf(e);
+        const auto b = left == 0 ? tree.add_leaf(e) : tree.add_leaf(q);
+        tree.add_operation(CsgOp::union_, a, b);
+        const SpanList<T> s = csg_spans(r, tree);
+        REQUIRE(s.size() == 1);
+        check_span(s[0], T(8), T(12), 0, 0); // the left operand's surface wins
+        const SpanList<T> sa = csg_spans(r, [&] {
+            CsgTree<T> t2 = tree;
+            t2.add_operation(CsgOp::difference, a, b);
+            return t2;
+        }());
+        CHECK(sa.empty()); // A − A' with coincident ends: nothing left
+    }
+}
+
+TEMPLATE_TEST_CASE("csg curved: unbounded quadrics and plane half-spaces", "[csg][curved]", float, double)
+{
+    using T = TestType;
+    const T inf = std::numeric_limits<T>::infinity();
+    // Hyperboloid of one sheet x² + y² - z² - 16 < 0 (the part around the z axis). Along z at
+    // x = 5: f = 9 - (t - 10)², outside the sheet for t in (7, 13): spans (-inf, 7], [13, inf).
+    Quadric<T> h;
+    h.qxx = h.qyy = T(1);
+    h.qzz = T(-1);
+    h.c = T(-16);
+    CsgTree<T> tree;
+    tree.add_leaf(h);
+    Ray<T> r = ray<T>(Vec3<T>(5, 0, -10), Vec3<T>(0, 0, 1));
+    SpanList<T> s = csg_spans(r, tree);
+    REQUIRE(s.size() == 2);
+    CHECK(s[0].in.t == -inf);
+    CHECK_THAT(s[0].out.t, Catch::Matchers::WithinULP(T(7), kCurvedUlp));
+    CHECK_THAT(s[1].in.t, Catch::Matchers::WithinULP(T(13), kCurvedUlp));
+    CHECK(s[1].out.t == inf);
+    CHECK(near_vec(s[0].out.normal, Vec3<T>(5, 0, 3) / std::sqrt(T(34))));
+    auto hit = intersect(r, tree); // the origin is inside: the first surface is the exit at 7
+    REQUIRE(hit);
+    CHECK_THAT(hit->t, Catch::Matchers::WithinULP(T(7), kCurvedUlp));
+    // Bounded by the ball |p - (5,0,0)| <= 5 (t in [5, 15]).
+    const auto ball = tree.add_leaf(Sphere<T>{Vec3<T>(5, 0, 0), T(5)});
+    tree.add_operation(CsgOp::intersection, 0, ball);
+    s = csg_spans(r, tree);
+    REQUIRE(s.size() == 2);
+    check_span(s[0], T(5), T(7), 1, 0);
+    check_span(s[1], T(13), T(15), 0, 1);
+    // Along the axis the whole line is inside (f = -(t - 10)² - 16 < 0: no root, a < 0, c < 0).
+    CsgTree<T> lone;
+    lone.add_leaf(h);
+    s = csg_spans(ray<T>(Vec3<T>(0, 0, -10), Vec3<T>(0, 0, 1)), lone);
+    REQUIRE(s.size() == 1);
+    CHECK(s[0].in.t == -inf);
+    CHECK(s[0].out.t == inf);
+    // A capped cylinder: infinite cylinder ∩ (z < 1) ∩ (z > -1), the caps as plane quadrics.
+    CsgTree<T> can;
+    const auto cyl = can.add_leaf(Cylinder<T>{Vec3<T>(0, 0, 0), Vec3<T>(0, 0, 1), T(1), false});
+    const auto top = can.add_leaf(half_space<T>(Vec3<T>(0, 0, T(0.5)), T(-1)));    // z - 1 < 0
+    const auto bottom = can.add_leaf(half_space<T>(Vec3<T>(0, 0, T(-0.5)), T(-1))); // -z - 1 < 0
+    can.add_operation(CsgOp::intersection, can.add_operation(CsgOp::intersection, cyl, top), bottom);
+    s = csg_spans(ray<T>(Vec3<T>(T(0.5), 0, -10), Vec3<T>(0, 0, 1)), can);
+    REQUIRE(s.size() == 1);
+    check_span(s[0], T(9), T(11), 2, 1);
+    CHECK(near_vec(s[0].in.normal, Vec3<T>(0, 0, -1)));
+    CHECK(near_vec(s[0].out.normal, Vec3<T>(0, 0, 1)));
+    s = csg_spans(ray<T>(Vec3<T>(-10, 0, 0), Vec3<T>(1, 0, 0)), can); // the caps are whole lines here
+    REQUIRE(s.size() == 1);
+    check_span(s[0], T(9), T(11), 0, 0);
+    // A two-sheet hyperboloid's inside -x² - y² + z² - 1 < 0, along z: between the sheets [9, 11].
+    Quadric<T> two;
+    two.qxx = two.qyy = T(-1);
+    two.qzz = T(1);
+    two.c = T(-1);
+    CsgTree<T> t2;
+    t2.add_leaf(two);
+    s = csg_spans(ray<T>(Vec3<T>(0, 0, -10), Vec3<T>(0, 0, 1)), t2);
+    REQUIRE(s.size() == 1);
+    check_span(s[0], T(9), T(11), 0, 0);
+}
+
+TEMPLATE_TEST_CASE("csg curved: open shapes are not solids", "[csg][curved]", float, double)
+{
+    using T = TestType;
+    static_assert(!std::is_constructible_v<CsgPrimitive<T>, Cone<T>>, "an open NFF cone is no CSG leaf");
+    // A finite (open, capless) cylinder is accepted by the variant but contributes no span.
+    CsgTree<T> tree;
+    const auto a = tree.add_leaf(Cylinder<T>{Vec3<T>(0, 0, 0), Vec3<T>(0, 0, 1), T(1), true});
+    const auto b = tree.add_leaf(Sphere<T>{Vec3<T>(0, 0, 0), T(2)});
+    tree.add_operation(CsgOp::union_, a, b);
+    const SpanList<T> s = csg_spans(ray<T>(Vec3<T>(-10, 0, T(0.5)), Vec3<T>(1, 0, 0)), tree);
+    REQUIRE(s.size() == 1);
+    CHECK(s[0].in.primitive == 1);
+    // Invalid curved leaves contribute nothing either.
+    CsgTree<T> bad;
+    bad.add_leaf(Torus<T>{Vec3<T>(0, 0, 0), Vec3<T>(0, 0, 0), T(4), T(1)});
+    bad.add_leaf(Ellipsoid<T>{Vec3<T>(0, 0, 0), Vec3<T>(1, 0, 1)});
+    bad.add_leaf(Quadric<T>{});
+    bad.add_operation(CsgOp::union_, bad.add_operation(CsgOp::union_, 0, 1), 2);
+    CHECK(csg_spans(ray<T>(Vec3<T>(-10, 0, 0), Vec3<T>(1, 0, 0)), bad).empty());
+}
+
+TEMPLATE_TEST_CASE("csg curved: random rays through curved trees against point classification", "[csg][curved]",
+                   float, double)
+{
+    using T = TestType;
+    // Torus ∪ ellipsoid − cylinder ∩ half-space; at points of the line well away from every span
+    // end (relative margin 1e-3 of the t range) the spans must agree with the implicit functions.
+    const Torus<T> tor{Vec3<T>(0, 0, 0), Vec3<T>(0, 0, 1), T(3), T(1)};
+    const Ellipsoid<T> ell{Vec3<T>(1, 0, 0), Vec3<T>(2, T(1.5), 1)};
+    const Cylinder<T> cyl{Vec3<T>(0, 0, 0), Vec3<T>(1, 1, 0), T(0.75), false};
+    const Quadric<T> hs = half_space<T>(Vec3<T>(0, T(0.5), 0), T(-2)); // y < 2
+    CsgTree<T> tree;
+    const auto n0 = tree.add_leaf(tor), n1 = tree.add_leaf(ell), n2 = tree.add_leaf(cyl), n3 = tree.add_leaf(hs);
+    tree.add_operation(CsgOp::intersection,
+                       tree.add_operation(CsgOp::difference, tree.add_operation(CsgOp::union_, n0, n1), n2), n3);
+    auto classify = [&](const Vec3<double>& p) {
+        const double R = 3, r = 1;
+        const double qq = glm::dot(p, p), h = p.z;
+        const double ft = (qq + R * R - r * r) * (qq + R * R - r * r) - 4 * R * R * (qq - h * h);
+        const Vec3<double> w = (p - Vec3<double>(1, 0, 0)) / Vec3<double>(2, 1.5, 1);
+        const bool in_e = glm::dot(w, w) < 1;
+        const Vec3<double> ax = glm::normalize(Vec3<double>(1, 1, 0));
+        const Vec3<double> perp = p - glm::dot(p, ax) * ax;
+        const bool in_c = glm::dot(perp, perp) < 0.75 * 0.75;
+        return ((ft < 0 || in_e) && !in_c) && p.y < 2;
+    };
+    Rng rng(test_seed());
+    int checked = 0;
+    for (int i = 0; i < 300; ++i) {
+        const T ox = T(rng.uniform(-8, 8));
+        const T oy = T(rng.uniform(-8, 8));
+        const T oz = T(rng.uniform(-3, 3));
+        const T tx = T(rng.uniform(-3, 3));
+        const T ty = T(rng.uniform(-3, 3));
+        const T tz = T(rng.uniform(-0.8, 0.8));
+        const Vec3<T> o(ox, oy, oz), d = Vec3<T>(tx, ty, tz) - o;
+        const Ray<T> r = ray<T>(o, d);
+        const SpanList<T> s = csg_spans(r, tree);
+        REQUIRE(is_well_formed(s));
+        for (int k = 0; k <= 40; ++k) {
+            const double t = -1.0 + 3.0 * k / 40.0;
+            bool near_end = false;
+            for (const auto& x : s)
+                near_end = near_end || std::abs(t - double(x.in.t)) < 1e-3 || std::abs(t - double(x.out.t)) < 1e-3;
+            if (near_end) continue;
+            const Vec3<double> p = Vec3<double>(o) + t * Vec3<double>(d);
+            const bool lib_inside = inside(s, T(t));
+            INFO("ray " << i << " t " << t);
+            CHECK(lib_inside == classify(p));
+            ++checked;
+        }
+    }
+    CHECK(checked > 9000);
+}

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 #include <variant>
 #include <vector>
@@ -86,9 +87,11 @@ CsgInput to_input(const rayproof::CsgTree<T>& tree)
                 if constexpr (std::is_same_v<P, rayproof::Sphere<T>>)
                     in.primitives.push_back(csg_sphere({double(s.center.x), double(s.center.y), double(s.center.z)},
                                                        double(s.radius)));
-                else
+                else if constexpr (std::is_same_v<P, rayproof::Box<T>>)
                     in.primitives.push_back(csg_box({double(s.lo.x), double(s.lo.y), double(s.lo.z)},
                                                     {double(s.hi.x), double(s.hi.y), double(s.hi.z)}));
+                else // the sphere-and-box generator (csg_cases) makes no other leaf
+                    throw std::invalid_argument("test_csg_oracle: only sphere and box leaves are converted here");
             },
             p);
     for (const auto& n : tree.nodes) in.nodes.push_back(CsgNodeInput{n.leaf, static_cast<CsgOperation>(n.op), n.a, n.b});
@@ -585,4 +588,65 @@ TEMPLATE_TEST_CASE("csg oracle: generator trees against exact point classificati
     CHECK(spheres_hit > 0);
     CHECK(multi > 0);
     for (std::size_t c : kinds) CHECK(c > 0);
+}
+
+TEST_CASE("csg oracle: curved leaves (quadrics, infinite cylinders, ellipsoids)", "[csg]")
+{
+    using rayproof::oracle::csg_cylinder;
+    using rayproof::oracle::csg_ellipsoid;
+    using rayproof::oracle::csg_quadric;
+    using rayproof::oracle::CylinderInput;
+    using rayproof::oracle::EllipsoidInput;
+    using rayproof::oracle::QuadricInput;
+    // One-sheet hyperboloid x² + y² - z² - 16 < 0 along z at x = 5: (-inf, 7] and [13, +inf).
+    const CsgPrimitiveInput hyp = csg_quadric(QuadricInput{1, 1, -1, 0, 0, 0, {0, 0, 0}, -16});
+    CsgInput t;
+    t.add_leaf(hyp);
+    CsgAnswer a = solve(make_ray({5, 0, -10}, {0, 0, 1}), t);
+    REQUIRE(a.spans.size() == 2);
+    CHECK(a.spans[0].in.infinity == -1);
+    CHECK(end_is(a.spans[0].out, 7, 0));
+    CHECK(end_is(a.spans[1].in, 13, 0));
+    CHECK(a.spans[1].out.infinity == 1);
+    REQUIRE(a.verdict == CsgVerdict::hit); // the origin is inside: the exit at 7
+    CHECK(is_exactly(a.t, 7));
+    CHECK_FALSE(a.entering);
+    // Along the axis: no root, a < 0: the whole line, never a surface.
+    a = solve(make_ray({0, 0, -10}, {0, 0, 1}), t);
+    REQUIRE(a.spans.size() == 1);
+    CHECK(a.spans[0].in.infinity == -1);
+    CHECK(a.spans[0].out.infinity == 1);
+    CHECK(a.verdict == CsgVerdict::miss);
+    // Capped cylinder: infinite cylinder ∩ (z < 1) ∩ (z > -1); along z at x = 1/2: [9, 11],
+    // entry on the bottom plane (primitive 2), exit on the top plane (primitive 1).
+    CsgInput can;
+    const auto cyl = can.add_leaf(csg_cylinder(CylinderInput{{0, 0, 0}, {0, 0, 1}, 1, false}));
+    const auto top = can.add_leaf(csg_quadric(QuadricInput{0, 0, 0, 0, 0, 0, {0, 0, 0.5}, -1}));
+    const auto bottom = can.add_leaf(csg_quadric(QuadricInput{0, 0, 0, 0, 0, 0, {0, 0, -0.5}, -1}));
+    can.add_operation(X, can.add_operation(X, cyl, top), bottom);
+    a = solve(make_ray({0.5, 0, -10}, {0, 0, 1}), can);
+    REQUIRE(a.spans.size() == 1);
+    CHECK(end_is(a.spans[0].in, 9, 2));
+    CHECK(end_is(a.spans[0].out, 11, 1));
+    a = solve(make_ray({-10, 0, 0}, {1, 0, 0}), can);
+    REQUIRE(a.spans.size() == 1);
+    CHECK(end_is(a.spans[0].in, 9, 0));
+    // A finite (open) cylinder is no solid: no span.
+    CsgInput open;
+    open.add_leaf(csg_cylinder(CylinderInput{{0, 0, 0}, {0, 0, 1}, 1, true}));
+    CHECK(solve(make_ray({-10, 0, 0.5}, {1, 0, 0}), open).spans.empty());
+    // Coincident surfaces: the sphere x² + y² + z² - 4 as a quadric and as an ellipsoid; the
+    // left operand's surface wins, the difference is empty.
+    const CsgPrimitiveInput qs = csg_quadric(QuadricInput{1, 1, 1, 0, 0, 0, {0, 0, 0}, -4});
+    const CsgPrimitiveInput es = csg_ellipsoid(EllipsoidInput{{0, 0, 0}, {2, 2, 2}});
+    a = solve(make_ray({-10, 0, 0}, {1, 0, 0}), pair(es, qs, U));
+    REQUIRE(a.spans.size() == 1);
+    CHECK(end_is(a.spans[0].in, 8, 0));
+    CHECK(end_is(a.spans[0].out, 12, 0));
+    CHECK(solve(make_ray({-10, 0, 0}, {1, 0, 0}), pair(qs, es, D)).spans.empty());
+    // Tangent line of the ellipsoid (x = 2 plane touching): no span; an irrational chord.
+    CHECK(solve(make_ray({-10, 2, 0}, {1, 0, 0}), pair(es, es, U)).spans.empty());
+    a = solve(make_ray({-10, 1, 0}, {1, 0, 0}), pair(es, es, U));
+    REQUIRE(a.spans.size() == 1);
+    CHECK(compare(a.spans[0].in.t, ExactRoot::quadratic(Gmpq(10), -1, Gmpq(3))) == 0);
 }

@@ -76,7 +76,10 @@ inline SpanList<T> csg_spans(const Ray<T>& ray, const CsgTree<T>& tree, SphereMe
 ///
 /// Numerics contract: the set logic is exact on the computed span ends (comparisons only); the
 /// ends carry the accuracy of the primitive routines (measured only: sphere method `m`, the
-/// box slab distances). Coincident surfaces: the left operand's surface wins (combine).
+/// box slab distances, quadric_method::Default for Quadric / infinite Cylinder / Ellipsoid leaves,
+/// torus_method::Default for tori; csg/primitive_spans.hpp). Unbounded leaves (quadrics) give
+/// span ends at ±inf, which are never surfaces; a finite (open) cylinder gives no span.
+/// Coincident surfaces: the left operand's surface wins (combine).
 /// Tangent contacts have no volume and are not surfaces of the solid. Invalid ray or tree: miss;
 /// invalid primitives contribute nothing. Never a NaN t, never an inverted span. May throw
 /// std::bad_alloc (span lists are std::vector).

@@ -8,13 +8,22 @@
 
 #include "rayproof/box/box.hpp"
 #include "rayproof/csg/combine.hpp"
+#include "rayproof/quadric/cylinder.hpp"
+#include "rayproof/quadric/ellipsoid.hpp"
+#include "rayproof/quadric/quadric.hpp"
 #include "rayproof/sphere/sphere.hpp"
+#include "rayproof/torus/torus.hpp"
 
 namespace rayproof {
 
-/// The solids a CSG leaf can hold (each must offer append_spans, csg/primitive_spans.hpp).
+/// The solids a CSG leaf can hold (each must offer append_spans, csg/primitive_spans.hpp): only
+/// shapes that bound a volume. A Quadric is the solid f < 0 (possibly unbounded: its spans may
+/// end at ±inf; a plane quadric is a half-space); a Cylinder must be infinite (a finite one is an
+/// open tube, not a solid, and contributes no span); NFF's open Cone<T> is not a solid and is
+/// deliberately absent (a compile-time error). Alternatives are only ever appended (indices of
+/// the existing ones stay stable).
 template <class T>
-using CsgPrimitive = std::variant<Sphere<T>, Box<T>>;
+using CsgPrimitive = std::variant<Sphere<T>, Box<T>, Quadric<T>, Cylinder<T>, Ellipsoid<T>, Torus<T>>;
 
 /// A node: a leaf (index into CsgTree::primitives) or an operation on two earlier nodes.
 struct CsgNode {
