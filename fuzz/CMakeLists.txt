@@ -81,3 +81,16 @@ rayproof_add_fuzzer(fuzz_csg
     SOURCES csg_fuzz.cpp
     LIBS rayproof::rayproof rayproof::oracle
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/csg" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/csg")
+
+# Curved shapes against the exact quadric oracle and the certified torus oracle (issue 4):
+# contracts always (and the proven difference-of-products bound, exactly); classification and t
+# as statistics only (no quadric or torus method claims an exact answer).
+rayproof_add_fuzzer(fuzz_quadric
+    SOURCES quadric_fuzz.cpp
+    LIBS rayproof::rayproof rayproof::oracle
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/quadric" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/quadric")
+
+rayproof_add_fuzzer(fuzz_torus
+    SOURCES torus_fuzz.cpp
+    LIBS rayproof::rayproof rayproof::oracle
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/torus" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/torus")
