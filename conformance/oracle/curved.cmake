@@ -15,3 +15,10 @@ list(APPEND RAYPROOF_ORACLE_CURVED_SOURCES
 list(APPEND RAYPROOF_ORACLE_CURVED_TESTS
   ${CMAKE_CURRENT_LIST_DIR}/tests/test_csg_oracle.cpp
 )
+# Bicubic Bézier patches (the teapot): certified subdivision + Krawczyk reference (bezier_oracle.hpp).
+list(APPEND RAYPROOF_ORACLE_CURVED_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/bezier_oracle.cpp
+)
+list(APPEND RAYPROOF_ORACLE_CURVED_TESTS
+  ${CMAKE_CURRENT_LIST_DIR}/tests/test_bezier_oracle.cpp
+)

@@ -8,12 +8,15 @@ rayproof_cgal_meshes() # sets RAYPROOF_CGAL_MESH_DIR
 configure_file(conformance_paths.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/conformance_paths.hpp" @ONLY)
 
 add_library(rayproof_conformance STATIC
+  bezier_conformance.cpp
   contracts.cpp
   csg_conformance.cpp
   mesh_loading.cpp
   output.cpp
   planar_conformance.cpp
-  sphere_conformance.cpp)
+  quadric_conformance.cpp
+  sphere_conformance.cpp
+  torus_conformance.cpp)
 add_library(rayproof::conformance ALIAS rayproof_conformance)
 target_include_directories(rayproof_conformance PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(rayproof_conformance

@@ -28,6 +28,10 @@ std::vector<ContractCheck> check_contracts(const Results& results)
     bool naive_float_far_miss = false, have_naive_float_far = false;
     std::uint64_t mt_vertex_holes = 0, naive_node_misses = 0;
     bool have_mt_vertex = false, have_naive_node = false;
+    bool have_torus_naive_far = false;   // tori
+    bool have_quadric_far = false, have_quadric_general = false; // quadrics
+    std::uint64_t quadric_naive_far_wrong = 0, quadric_naive_general_misses = 0; // quadrics
+    std::uint64_t torus_naive_far_wrong = 0; // tori
     for (const Row& row : results.rows) {
         const Record& r = row.record;
         const Diagnostics& d = row.diag;
@@ -55,6 +59,57 @@ std::vector<ContractCheck> check_contracts(const Results& results)
         // lists must always be well formed (csg/span.hpp).
         if (r.family == "csg")
             add(out, r, "csg: spans well formed", d.malformed_spans == 0, count("malformed span lists", d.malformed_spans));
+        // ---- quadrics (issue 4; docs/numerics_quadric.md, docs/conformance.md "Quadrics") -------
+        // No quadric method claims an accuracy or classification bound (all "measured only").
+        // Claimed for all, beyond the checks above: Hit::t_error = +inf; quadric_roots() well
+        // formed, a hit's t in (t_min, t_max] and one of the method's roots, the first in the
+        // window for shapes without an extent (quadric_conformance.cpp: root_list_violations).
+        if (r.family.rfind("quadric_", 0) == 0 || r.family == "cone_apex" || r.family == "ellipsoid_aspect") {
+            add(out, r, "quadric: t_error = +inf (no bound claimed)", d.bounded_hits == 0,
+                count("hits with a finite t_error", d.bounded_hits));
+            add(out, r, "quadric: hit is a method root in (t_min, t_max], roots well formed", d.root_list_violations == 0,
+                count("violations", d.root_list_violations));
+            if (r.method == "naive" && r.precision == "float" && r.family == "quadric_far_tiny") {
+                have_quadric_far = true;
+                quadric_naive_far_wrong = r.false_hits + r.false_misses;
+            }
+            if (r.method == "naive" && r.family == "quadric_general") {
+                have_quadric_general = true;
+                quadric_naive_general_misses += r.false_misses;
+            }
+        }
+        // ---- end quadrics -------------------------------------------------------------------------
+        // ---- tori (issue 4; docs/numerics_torus.md, docs/conformance.md "Tori") ----------------
+        // No torus method claims an accuracy or classification bound (measured only). Claimed for
+        // all: invalid input is a miss, finite t, occluded == intersect (the checks above); a
+        // reported t and every torus_roots() entry inside (t_min, t_max], sorted, t = first root;
+        // Hit::t_error = +inf (a finite one would have to hold).
+        if (r.family.rfind("torus_", 0) == 0) {
+            add(out, r, "torus: roots inside the window, sorted, t = first root", d.root_list_violations == 0,
+                count("violations", d.root_list_violations));
+            add(out, r, "torus: t within t_error (if finite)", d.bound_violations == 0,
+                count("violations", d.bound_violations) + ", " + count("hits with a finite bound", d.bounded_hits));
+            if (r.method == "naive" && r.precision == "float" && r.family == "torus_far") {
+                have_torus_naive_far = true;
+                torus_naive_far_wrong = r.false_misses + r.false_hits + (r.ulp_max > 1e3 ? 1 : 0);
+            }
+        }
+        // ---- end tori ---------------------------------------------------------------------------
+        // ---- Bézier patches (issue 4; docs/numerics_bezier.md, docs/conformance.md "Bézier patches") --
+        // Both methods: every reported hit lies within 4·tol of S(Hit::u, Hit::v) (certified by the
+        // reference's enclosure of the distance). clipping: an exact root is never clipped away, so
+        // no false miss out of the tolerance band (|cos| >= 0.05, farther than 16·tol/|cos| from a
+        // free edge) without a failure report (BezierDiagnostics::unresolved). newton claims no
+        // completeness: its false misses are measured only.
+        if (r.family.rfind("bezier_", 0) == 0) {
+            add(out, r, "bezier: hit within 4 tol of S(u, v)", d.bezier_far_hits == 0,
+                count("hits beyond 4 tol", d.bezier_far_hits));
+            if (r.method == "clipping")
+                add(out, r, "bezier clipping: no silent false miss out of the band", d.bezier_silent_misses == 0,
+                    count("silent false misses", d.bezier_silent_misses) + ", " +
+                        count("undecided (excluded)", d.bezier_undecided));
+        }
+        // ---- end Bézier patches -------------------------------------------------------------------
         if (r.method == "robust" && r.family == "box_node")
             add(out, r, "conservative: no false misses", r.false_misses == 0, count("false misses", r.false_misses));
         if (r.method == "moller_trumbore" && mesh_family && r.family.size() > 7 &&
@@ -79,6 +134,32 @@ std::vector<ContractCheck> check_contracts(const Results& results)
         r.family = "far_tiny";
         add(out, r, "sanity: naive float misses far tiny spheres", naive_float_far_miss,
             naive_float_far_miss ? "false misses present" : "no false misses: cases too easy or oracle wrong");
+    }
+    if (have_torus_naive_far) { // tori: the documented failure of naive (far float tori) must show
+        Record r;
+        r.method = "naive";
+        r.precision = "float";
+        r.family = "torus_far";
+        add(out, r, "sanity: naive float fails on far tori", torus_naive_far_wrong > 0,
+            torus_naive_far_wrong > 0 ? count("misclassified (+1 if max ULP > 1e3)", torus_naive_far_wrong)
+                                      : "no failures: cases too easy or oracle wrong");
+    }
+    if (have_quadric_far) { // quadrics: the documented far-shape failure of naive in float must show
+        Record r;
+        r.method = "naive";
+        r.precision = "float";
+        r.family = "quadric_far_tiny";
+        add(out, r, "sanity: naive float misclassifies far tiny quadrics", quadric_naive_far_wrong > 0,
+            quadric_naive_far_wrong > 0 ? count("misclassified", quadric_naive_far_wrong)
+                                        : "none: cases too easy or oracle wrong");
+    }
+    if (have_quadric_general) { // quadrics: naive loses the root of A = 0 (every ray against a plane)
+        Record r;
+        r.method = "naive";
+        r.family = "quadric_general";
+        add(out, r, "sanity: naive loses A = 0 roots (planes, paraboloid axes)", quadric_naive_general_misses > 0,
+            quadric_naive_general_misses > 0 ? count("false misses", quadric_naive_general_misses)
+                                             : "none: no planes generated, or naive changed");
     }
     if (have_mt_vertex) {
         Record r;

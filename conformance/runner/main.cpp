@@ -7,11 +7,14 @@
 #include <CLI/CLI.hpp>
 
 #include "conformance_paths.hpp"
+#include "bezier_conformance.hpp"
 #include "contracts.hpp"
 #include "csg_conformance.hpp"
 #include "output.hpp"
 #include "planar_conformance.hpp"
+#include "quadric_conformance.hpp"
 #include "sphere_conformance.hpp"
+#include "torus_conformance.hpp"
 
 int main(int argc, char** argv)
 {
@@ -31,7 +34,7 @@ int main(int argc, char** argv)
     app.add_option("--image-level", o.image_level, "Sphereflake level of the error image")->capture_default_str();
     app.add_option("--threads", o.threads, "Worker threads for the oracle passes")->capture_default_str();
     app.add_option("--min-time", o.min_timing_seconds, "Minimum seconds per timing loop")->capture_default_str();
-    app.add_option("--families", o.families, "Only these families (far_tiny grazing surface random degenerate flake flake_L<n> plane polygon triangle box mesh csg)")
+    app.add_option("--families", o.families, "Only these families (far_tiny grazing surface random degenerate flake flake_L<n> plane polygon triangle box mesh csg quadric quadric_random quadric_tangent quadric_axis quadric_far_tiny quadric_surface quadric_general cone_apex ellipsoid_aspect torus_tangent torus_axis torus_far torus_thin torus_surface torus_random bezier bezier_teapot_random bezier_teapot_silhouette bezier_teapot_crack bezier_teapot_camera bezier_random_patch bezier_image)")
         ->delimiter(',');
     app.add_option("--methods", o.methods, "Only these methods")->delimiter(',');
     app.add_option("--out", out_dir, "Directory for conformance.json/.csv, contract.json, stability.csv, error images");
@@ -60,6 +63,10 @@ int main(int argc, char** argv)
         }
         run_planar_conformance(o, meshes, res);
         run_csg_conformance(o, res);
+        std::vector<StabilityBin> cone_apex_bins; // quadrics: cone_apex_stability.csv
+        run_quadric_conformance(o, res, &cone_apex_bins);
+        run_torus_conformance(o, res);
+        run_bezier_conformance(o, res); // Bézier patches, teapot error image
         const auto checks = check_contracts(res);
         print_table(std::cout, res);
         print_watertightness(std::cout, res);
@@ -72,8 +79,11 @@ int main(int argc, char** argv)
             write_csv(out_dir + "/conformance.csv", res);
             write_contract_json(out_dir + "/contract.json", res, checks);
             write_stability_csv(out_dir + "/stability.csv", res);
+            write_cone_apex_stability_csv(out_dir + "/cone_apex_stability.csv", cone_apex_bins);
+            write_torus_stability_csv(out_dir + "/torus_stability.csv", res);
             write_watertightness_csv(out_dir + "/watertightness.csv", res);
             write_error_images(out_dir, res);
+            write_bezier_error_images(out_dir, res);
             std::cout << "wrote " << out_dir << "/{conformance.json,conformance.csv,contract.json,stability.csv}\n";
         }
         return (no_check || all_passed(checks)) ? 0 : 1;

@@ -185,6 +185,11 @@ void write_contract_json(const std::string& path, const Results& results, const 
         r["holes"] = d.holes;
         r["touch_misses"] = d.touch_misses;
         r["malformed_spans"] = d.malformed_spans;
+        r["root_list_violations"] = d.root_list_violations;
+        r["bezier_undecided"] = d.bezier_undecided;
+        r["bezier_failures"] = d.bezier_failures;
+        r["bezier_silent_misses"] = d.bezier_silent_misses;
+        r["bezier_far_hits"] = d.bezier_far_hits;
         r["max_bound_ulps"] = d.max_bound_ulps;
         j["rows"].push_back(r);
     }

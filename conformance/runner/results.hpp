@@ -32,6 +32,13 @@ struct Diagnostics {
     std::uint64_t touch_misses = 0;      // mesh families: no hit, the closest exact contact only touches
                                          // (degree 0: silhouette edge or vertex); false misses, not holes
     std::uint64_t malformed_spans = 0;   // csg family: csg_spans() lists that are not is_well_formed
+    std::uint64_t root_list_violations = 0; // torus families: a hit or torus_roots() entry outside
+                                            // (t_min, t_max], unsorted roots, or t != first root
+    // Bézier patches (bezier_conformance.cpp):
+    std::uint64_t bezier_undecided = 0;     // reference undecided (tangent/boundary within its resolution)
+    std::uint64_t bezier_failures = 0;      // cases where some patch's BezierDiagnostics::unresolved()
+    std::uint64_t bezier_silent_misses = 0; // false misses out of the tolerance band, no failure reported
+    std::uint64_t bezier_far_hits = 0;      // hits proven farther than 4·tol from S(u, v)
     double max_bound_ulps = 0;          // largest t_error, in ULPs of the exact root
 };
 
@@ -44,6 +51,16 @@ struct Row {
 struct StabilityBin {
     std::string method, precision;
     double log10_ratio_lo = 0, log10_ratio_hi = 0;
+    std::uint64_t cases = 0, misclassified = 0;
+    double ulp_median = 0, ulp_p99 = 0, ulp_max = 0;
+};
+
+/// The torus stability figure (issue 4, torus_conformance.cpp): per method × precision × bin of
+/// log10(r/R) (axis "r_over_R", family torus_thin) or log10(|origin - centre|/R) (axis
+/// "distance_over_R", family torus_far).
+struct TorusStabilityBin {
+    std::string method, precision, axis;
+    double log10_lo = 0, log10_hi = 0;
     std::uint64_t cases = 0, misclassified = 0;
     double ulp_median = 0, ulp_p99 = 0, ulp_max = 0;
 };
@@ -74,7 +91,9 @@ struct Options {
 struct Results {
     std::vector<Row> rows;
     std::vector<StabilityBin> stability;
+    std::vector<TorusStabilityBin> torus_stability; // torus families (torus_stability.csv)
     std::vector<ErrorImage> images;
+    std::vector<ErrorImage> bezier_images; // the teapot error image (bezier_conformance.cpp)
     double seconds = 0;
 };
 

@@ -53,6 +53,11 @@ inline void merge(Row& a, const Row& b)
     d.holes += e.holes;
     d.touch_misses += e.touch_misses;
     d.malformed_spans += e.malformed_spans;
+    d.root_list_violations += e.root_list_violations;
+    d.bezier_undecided += e.bezier_undecided;
+    d.bezier_failures += e.bezier_failures;
+    d.bezier_silent_misses += e.bezier_silent_misses;
+    d.bezier_far_hits += e.bezier_far_hits;
     d.max_bound_ulps = std::max(d.max_bound_ulps, e.max_bound_ulps);
 }
 

@@ -3,6 +3,7 @@
 
   charts.py DIR          draw speed_vs_accuracy, stability, error_image and watertightness into DIR
   charts.py --check DIR  verify DIR holds the report's data and charts (used by CTest)
+  charts.py --teapot DIR draw only the teapot error images (teapot_error_<method>_<precision>)
 
 Inputs in DIR: conformance.json (records: method, precision, family, cases, false_hits,
 false_misses, wrong_closest, ulp_median, ulp_p99, ulp_max, ns_per_test), stability.csv,
@@ -236,6 +237,97 @@ def stability(d):
     save(fig, d, "stability")
 
 
+TORUS_METHODS = {"naive": "#d62728", "yuksel": "#1f77b4", "polished": "#2ca02c"}
+TORUS_AXES = [("r_over_R", "log10(r / R)  (family torus_thin)"),
+              ("distance_over_R", "log10(|origin - centre| / R)  (family torus_far)")]
+
+
+def torus_stability(d):
+    """The torus stability figure (issue 4): two panels, error versus r/R and versus distance/R,
+    per torus method and precision (top: p99 and max certified ULP error of t; bottom:
+    misclassified share), from torus_stability.csv."""
+    path = os.path.join(d, "torus_stability.csv")
+    if not os.path.exists(path):
+        return False
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return False
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharex="col")
+    for col, (axis, xlabel) in enumerate(TORUS_AXES):
+        top, bottom = axes[0][col], axes[1][col]
+        for m, c in TORUS_METHODS.items():
+            for p in ("float", "double"):
+                rs = [r for r in rows if r["axis"] == axis and r["method"] == m and r["precision"] == p]
+                if not rs:
+                    continue
+                x = [0.5 * (float(r["log10_lo"]) + float(r["log10_hi"])) for r in rs]
+                p99 = [max(float(r["ulp_p99"]), FLOOR) for r in rs]
+                umax = [max(float(r["ulp_max"]), FLOOR) for r in rs]
+                rate = [max(int(r["misclassified"]) / max(int(r["cases"]), 1), 1e-7) for r in rs]
+                ls = "-" if p == "float" else "--"
+                top.plot(x, p99, marker=MARKERS[p], ms=3, color=c, ls=ls, label=f"{m} {p} p99")
+                top.plot(x, umax, marker=MARKERS[p], ms=2, color=c, ls=":", lw=0.8, alpha=0.6)
+                bottom.plot(x, rate, marker=MARKERS[p], ms=3, color=c, ls=ls, label=f"{m} {p}")
+        top.set_title("torus: t error versus " + ("r/R" if axis == "r_over_R" else "distance/R"))
+        top.set_yscale("log")
+        top.set_ylabel("t error [ULP] (p99; dotted: max)")
+        bottom.set_yscale("log")
+        bottom.set_ylabel("misclassified share (1e-7 = none)")
+        bottom.set_xlabel(xlabel)
+        for a in (top, bottom):
+            a.grid(True, which="both", alpha=0.3)
+    axes[0][0].legend(fontsize=7, ncol=2)
+    fig.suptitle("Torus stability against the certified oracle", fontsize=10)
+    fig.tight_layout()
+    save(fig, d, "torus_stability")
+    return True
+
+
+QUADRIC_METHODS = {"naive": "#d62728", "press": "#ff7f0e", "geometric": "#1f77b4"}
+
+
+def cone_apex_stability(d):
+    """Quadrics (issue 4): cones near the tip, from cone_apex_stability.csv — per quadric method
+    and precision, the p99 (solid) and max (dotted) certified ULP error of t and the
+    misclassified share versus log10(closest approach of the ray line to the tip / height)."""
+    path = os.path.join(d, "cone_apex_stability.csv")
+    if not os.path.exists(path):
+        return False
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return False
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharex=True)
+    for col, p in enumerate(("float", "double")):
+        top, bottom = axes[0][col], axes[1][col]
+        for m, c in QUADRIC_METHODS.items():
+            # bins with fewer than 20 cases are noise (float cannot place a ray that close)
+            rs = [r for r in rows if r["method"] == m and r["precision"] == p and int(r["cases"]) >= 20]
+            if not rs:
+                continue
+            x = [0.5 * (float(r["log10_ratio_lo"]) + float(r["log10_ratio_hi"])) for r in rs]
+            p99 = [max(float(r["ulp_p99"]), FLOOR) for r in rs]
+            umax = [max(float(r["ulp_max"]), FLOOR) for r in rs]
+            rate = [max(int(r["misclassified"]) / int(r["cases"]), 1e-7) for r in rs]
+            top.plot(x, p99, marker="o", ms=3, color=c, label=f"{m} p99")
+            top.plot(x, umax, marker=".", ms=2, color=c, ls=":", lw=0.8, alpha=0.6)
+            bottom.plot(x, rate, marker="o", ms=3, color=c, label=m)
+        top.set_title(f"cones near the tip (cone_apex), {p}")
+        top.set_yscale("log")
+        top.set_ylabel("t error [ULP] (p99; dotted: max)")
+        bottom.set_yscale("log")
+        bottom.set_ylabel("misclassified share (1e-7 = none)")
+        bottom.set_xlabel("log10(closest approach to the tip / height)  (lowest bin: all below)")
+        for a in (top, bottom):
+            a.grid(True, which="both", alpha=0.3)
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle("Quadric methods on rays through and near a cone's tip, against the exact oracle", fontsize=10)
+    fig.tight_layout()
+    save(fig, d, "cone_apex_stability")
+    return True
+
+
 def error_image(d, precision="float"):
     path = os.path.join(d, f"error_image_{precision}.csv")
     if not os.path.exists(path):
@@ -286,6 +378,56 @@ def error_image(d, precision="float"):
     return True
 
 
+def teapot_error(d):
+    """Bézier patches: teapot_error_<method>_<precision>.png/.svg from teapot_error_<precision>.csv
+    (bezier_conformance.cpp): per pixel agree (shaded by the t error in tolerance units), false
+    hit, false miss, wrong t (beyond the tolerance band), reference undecided."""
+    drawn = 0
+    for precision in ("float", "double"):
+        path = os.path.join(d, f"teapot_error_{precision}.csv")
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            f.readline()
+            rows = list(csv.DictReader(f))
+        if not rows:
+            continue
+        w = max(int(r["x"]) for r in rows) + 1
+        h = max(int(r["y"]) for r in rows) + 1
+        methods = [k[:-5] for k in rows[0] if k.endswith("_code")]
+        # 0 both miss, 1-3 agree (err <= 0.25, <= 1, > 1 tolerance units), 4 false hit,
+        # 5 false miss, 6 wrong t, 7 undecided
+        cmap = ListedColormap(["#101010", "#2b3a67", "#5fb49c", "#f3e05a", "#e41a1c", "#00c0ff",
+                               "#ff00ff", "#ff9900"])
+        for m in methods:
+            img = [[0] * w for _ in range(h)]
+            counts = [0, 0, 0, 0]
+            for r in rows:
+                code = int(r[f"{m}_code"])
+                err = float(r[f"{m}_err"])
+                if code == 0:
+                    v = 0 if err < 0 else 1 if err <= 0.25 else 2 if err <= 1 else 3
+                else:
+                    v = 3 + code
+                    counts[code - 1] += 1
+                img[int(r["y"])][int(r["x"])] = v
+            fig, ax = plt.subplots(figsize=(5.2, 5.8))
+            ax.imshow(img, cmap=cmap, vmin=0, vmax=7, interpolation="nearest")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            ax.set_title(f"teapot, {m}, {precision}: {w}x{h} primary rays vs the certified reference\n"
+                         f"false hit {counts[0]}  false miss {counts[1]}  wrong t {counts[2]}  "
+                         f"undecided {counts[3]}", fontsize=8)
+            legend = [Patch(color=cmap(i / 7), label=l) for i, l in enumerate(
+                ["no hit", "agree, err <= tol/4", "agree, err <= tol", "agree, err > tol", "false hit",
+                 "false miss", "wrong t", "undecided"])]
+            fig.legend(handles=legend, loc="lower center", ncol=4, fontsize=7, frameon=False)
+            fig.subplots_adjust(bottom=0.12)
+            save(fig, d, f"teapot_error_{m}_{precision}")
+            drawn += 1
+    return drawn
+
+
 def check(d):
     """Fails (exit 1) unless the data has exactly the specified fields and the charts exist."""
     errors = []
@@ -302,6 +444,14 @@ def check(d):
     names = ["speed_vs_accuracy", "stability", "error_image"]
     if os.path.exists(os.path.join(d, "watertightness.csv")):
         names.append("watertightness")
+    torus_csv = os.path.join(d, "torus_stability.csv")
+    if os.path.exists(torus_csv):
+        with open(torus_csv) as f:
+            if len(f.readlines()) > 1:  # bins present (a torus family ran)
+                names.append("torus_stability")
+    apex_csv = os.path.join(d, "cone_apex_stability.csv")
+    if os.path.exists(apex_csv):  # quadrics: written only when cone_apex ran
+        names.append("cone_apex_stability")
     for name in names:
         for ext in ("png", "svg"):
             p = os.path.join(d, f"{name}.{ext}")
@@ -316,6 +466,8 @@ def check(d):
 def main(argv):
     if len(argv) == 3 and argv[1] == "--check":
         return check(argv[2])
+    if len(argv) == 3 and argv[1] == "--teapot":  # only the teapot error images
+        return 0 if teapot_error(argv[2]) else 1
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2
@@ -326,6 +478,9 @@ def main(argv):
     error_image(d, "float")
     error_image(d, "double")
     watertightness(d)
+    cone_apex_stability(d)
+    torus_stability(d)
+    teapot_error(d)
     print(f"charts written to {os.path.abspath(d)}")
     return 0
 

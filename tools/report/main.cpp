@@ -12,13 +12,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bezier_conformance.hpp"
 #include "contracts.hpp"
 #include "conformance_paths.hpp"
 #include "csg_conformance.hpp"
 #include "output.hpp"
 #include "planar_conformance.hpp"
+#include "quadric_conformance.hpp"
 #include "report_paths.hpp"
 #include "sphere_conformance.hpp"
+#include "torus_conformance.hpp"
 
 namespace {
 
@@ -78,6 +81,10 @@ int main(int argc, char** argv)
         Results res = run_sphere_conformance(o);
         run_planar_conformance(o, meshes, res);
         run_csg_conformance(o, res);
+        std::vector<StabilityBin> cone_apex_bins; // quadrics: cone_apex_stability.csv
+        run_quadric_conformance(o, res, &cone_apex_bins);
+        run_torus_conformance(o, res);
+        run_bezier_conformance(o, res); // Bézier patches; teapot error image at --image-size
         const auto checks = check_contracts(res);
         print_table(std::cout, res);
         print_watertightness(std::cout, res);
@@ -87,8 +94,11 @@ int main(int argc, char** argv)
         write_csv(out_dir + "/conformance.csv", res);
         write_contract_json(out_dir + "/contract.json", res, checks);
         write_stability_csv(out_dir + "/stability.csv", res);
+        write_cone_apex_stability_csv(out_dir + "/cone_apex_stability.csv", cone_apex_bins);
+        write_torus_stability_csv(out_dir + "/torus_stability.csv", res);
         write_watertightness_csv(out_dir + "/watertightness.csv", res);
         write_error_images(out_dir, res);
+        write_bezier_error_images(out_dir, res); // teapot_error_<prec>.csv
         int chart_rc = 0;
         if (!no_charts) {
             const std::string cmd = quote(rayproof::report::python) + " " + quote(rayproof::report::charts_script) +

@@ -231,9 +231,10 @@ namespace rayproof::torus_method {
 /// Numerics contract: none claimed — measured only (docs/numerics_torus.md). Roots yuksel does not
 /// report cannot be recovered (its false misses remain); a reported root whose polish converged
 /// is within W's resolution (first-order bound) of a root of the exact F for the given inputs,
-/// else it is yuksel's. Measured against a long double reference: within 0.5 ULP in float and
-/// double on generic, far (up to 1e6 R) and thin (r = R 2^-10) tori (one float case at 1e6 R:
-/// 1.25 ULP). Tangency window ~γ_8 (|e - c| + |t d|) in W instead of yuksel's ~u (R + r)²/r.
+/// else it is yuksel's. Measured against the certified oracle (conformance families torus_*):
+/// p99 <= 0.5 ULP on random, far (up to 1e6 R) and thin (r/R >= 1e-4) tori, but up to 1.8e8 ULP
+/// near the singular points of spindle tori on the axis and decided either way within the
+/// tangency window below (docs/numerics_torus.md). Tangency window ~γ_8 (|e - c| + |t d|) in W instead of yuksel's ~u (R + r)²/r.
 /// Inputs: as yuksel (miss). Input values are pinned (detail/materialize.hpp) so that W sees
 /// exactly the stored T values. Cost: yuksel plus ~2 evaluations of F in W per root.
 struct Polished {
