@@ -1,4 +1,5 @@
-# tools/bench/: Google Benchmark timings of the ray–sphere methods (rayproof-bench-sphere).
+# tools/bench/: Google Benchmark timings of the ray–primitive methods (rayproof-bench-sphere,
+# -planar, -curved; the shared ratio-table machinery is ratio_table.hpp).
 # Speed is measured and reported, never tested: the CTest entry below is a smoke run only.
 find_package(benchmark 1.6 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
@@ -26,3 +27,15 @@ add_test(NAME rayproof-bench-planar-smoke
   COMMAND rayproof-bench-planar --quick --benchmark_min_time=0.01 --benchmark_repetitions=1
           --json "${CMAKE_CURRENT_BINARY_DIR}/bench-planar-smoke.json")
 set_tests_properties(rayproof-bench-planar-smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
+
+# rayproof-bench-curved: the curved shapes (quadric forms, tori, the teapot's Bézier patches) on
+# random, near-tangent and far rays, same conventions as rayproof-bench-sphere.
+add_executable(rayproof-bench-curved curved_bench.cpp)
+target_link_libraries(rayproof-bench-curved PRIVATE
+  rayproof::rayproof rayproof::cases benchmark::benchmark nlohmann_json::nlohmann_json)
+rayproof_target_options(rayproof-bench-curved)
+
+add_test(NAME rayproof-bench-curved-smoke
+  COMMAND rayproof-bench-curved --quick --benchmark_min_time=0.01 --benchmark_repetitions=1
+          --json "${CMAKE_CURRENT_BINARY_DIR}/bench-curved-smoke.json")
+set_tests_properties(rayproof-bench-curved-smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)

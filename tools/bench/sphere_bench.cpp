@@ -20,8 +20,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +32,7 @@
 #include <rayproof/scene/sphereflake.hpp>
 #include <rayproof/sphere/intersect.hpp>
 
+#include "ratio_table.hpp"
 #include "rng.hpp"
 #include "sphere_cases.hpp"
 
@@ -42,6 +41,8 @@ namespace {
 using rayproof::Hit;
 using rayproof::Ray;
 using rayproof::Sphere;
+namespace bench = rayproof::bench;
+using bench::sink;
 namespace sm = rayproof::sphere_method;
 
 // ---- options --------------------------------------------------------------------------------
@@ -149,28 +150,6 @@ Options parse_own_flags(int argc, char** argv, std::vector<char*>& rest)
     return o;
 }
 
-bool has_flag(const std::vector<char*>& args, const char* name)
-{
-    const std::string n = name;
-    for (std::size_t i = 1; i < args.size(); ++i) {
-        const std::string a = args[i];
-        if (a == n || a.rfind(n + "=", 0) == 0) return true;
-    }
-    return false;
-}
-
-/// Whether the display format is the console one (the last --benchmark_format wins).
-bool benchmark_format_is_console(const std::vector<char*>& args)
-{
-    std::string format = "console";
-    for (std::size_t i = 1; i < args.size(); ++i) {
-        const std::string a = args[i];
-        const std::string prefix = "--benchmark_format=";
-        if (a.rfind(prefix, 0) == 0) format = a.substr(prefix.size());
-    }
-    return format == "console";
-}
-
 // ---- data -----------------------------------------------------------------------------------
 
 template <class T>
@@ -216,16 +195,6 @@ std::shared_ptr<const FarTinyData<T>> make_far_tiny_data(const Options& o)
 }
 
 // ---- benchmarks -----------------------------------------------------------------------------
-
-/// Hands a loop's result to benchmark::DoNotOptimize through a fresh copy. DoNotOptimize's
-/// "+r,m" constraint makes clang keep its argument in memory for the argument's whole lifetime,
-/// which would turn an accumulator into a store/reload chain inside the timed loop.
-template <class V>
-RAYPROOF_INLINE void sink(const V& v)
-{
-    V copy = v;
-    benchmark::DoNotOptimize(copy);
-}
 
 /// One ray (fixed for the inner loop) against every sphere, keeping the closest hit.
 template <class T, class Method>
@@ -299,12 +268,7 @@ void bm_far_tiny(benchmark::State& state, std::shared_ptr<const FarTinyData<T>> 
 
 // ---- registration ---------------------------------------------------------------------------
 
-struct BenchId {
-    std::string family, precision, method;
-};
-
 const char* const kFamilies[] = {"flake", "flake_occluded", "far_tiny"};
-const char* const kPrecisions[] = {"float", "double"};
 const char* const kMethods[] = {sm::Naive::name, sm::Geometric::name, sm::Press::name,
                                 sm::GeometricPress::name, sm::Certified::name};
 
@@ -323,11 +287,11 @@ struct PrecisionData {
 };
 
 template <class T, class Method>
-void register_one(const std::string& family, const std::string& precision,
-                  const PrecisionData<T>& d, std::map<std::string, BenchId>& ids)
+void register_one(const std::string& family, const std::string& precision, const PrecisionData<T>& d,
+                  bench::Registry& reg)
 {
-    const std::string name = family + "/" + precision + "/" + Method::name;
-    ids[name] = BenchId{family, precision, Method::name};
+    const std::string name =
+        reg.add(bench::BenchId{family, precision, Method::name, ""}, sm::Naive::name, target_for(Method::name));
     if (family == "flake")
         benchmark::RegisterBenchmark(name.c_str(), bm_flake<T, Method>, d.flake);
     else if (family == "flake_occluded")
@@ -337,148 +301,32 @@ void register_one(const std::string& family, const std::string& precision,
 }
 
 template <class T>
-void register_precision(const std::string& family, const std::string& precision,
-                        const PrecisionData<T>& d, std::map<std::string, BenchId>& ids)
+void register_precision(const std::string& family, const std::string& precision, const PrecisionData<T>& d,
+                        bench::Registry& reg)
 {
     // Methods adjacent, so even without random interleaving each method runs next to naive.
-    register_one<T, sm::Naive>(family, precision, d, ids);
-    register_one<T, sm::Geometric>(family, precision, d, ids);
-    register_one<T, sm::Press>(family, precision, d, ids);
-    register_one<T, sm::GeometricPress>(family, precision, d, ids);
-    register_one<T, sm::Certified>(family, precision, d, ids);
+    register_one<T, sm::Naive>(family, precision, d, reg);
+    register_one<T, sm::Geometric>(family, precision, d, reg);
+    register_one<T, sm::Press>(family, precision, d, reg);
+    register_one<T, sm::GeometricPress>(family, precision, d, reg);
+    register_one<T, sm::Certified>(family, precision, d, reg);
 }
 
-// ---- result capture -------------------------------------------------------------------------
+// ---- the table ------------------------------------------------------------------------------
 
-/// Records every run, then forwards it to the default display reporter (which honours
-/// --benchmark_format and --benchmark_color).
-class CollectingReporter : public benchmark::BenchmarkReporter {
-public:
-    explicit CollectingReporter(benchmark::BenchmarkReporter* inner) : inner_(inner) {}
-
-    bool ReportContext(const Context& context) override { return inner_->ReportContext(context); }
-
-    void ReportRuns(const std::vector<Run>& reports) override
-    {
-        for (const Run& r : reports) {
-            if (r.error_occurred) continue;
-            const auto it = r.counters.find("items_per_second");
-            if (it == r.counters.end() || !(it->second.value > 0)) continue;
-            const double ns_per_test = 1e9 / it->second.value;
-            const std::string& name = r.run_name.function_name;
-            if (r.run_type == Run::RT_Iteration)
-                samples_[name].push_back(ns_per_test);
-            else if (r.aggregate_name == "median")
-                medians_[name] = {ns_per_test, static_cast<std::size_t>(r.repetitions)};
-        }
-        inner_->ReportRuns(reports);
-    }
-
-    void Finalize() override { inner_->Finalize(); }
-
-    /// Per-repetition ns/test of each benchmark (empty if only aggregates were reported).
-    const std::map<std::string, std::vector<double>>& samples() const { return samples_; }
-    /// Google Benchmark's own median aggregate and its repetition count (repetitions > 1).
-    const std::map<std::string, std::pair<double, std::size_t>>& medians() const { return medians_; }
-
-private:
-    benchmark::BenchmarkReporter* inner_;
-    std::map<std::string, std::vector<double>> samples_;
-    std::map<std::string, std::pair<double, std::size_t>> medians_;
-};
-
-double median_of(std::vector<double> v)
+bench::TableStyle table_style()
 {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    bench::TableStyle s;
+    s.title = "rayproof sphere methods: median ns per ray-sphere test (CPU time); ratio = "
+              "naive_time / method_time (>1: faster than naive)";
+    s.family_width = 15;
+    s.baseline_column = false;
+    s.baseline_word = "naive";
+    s.ratio_key = "ratio_vs_naive";
+    return s;
 }
 
-struct Row {
-    BenchId id;
-    double ns = 0;
-    std::size_t samples = 0;
-    double ns_min = 0, ns_max = 0;
-    bool spread_known = true;
-    std::optional<double> ratio;     // median(naive) / median(method)
-    std::optional<double> ratio_min; // min(naive) / min(method): the least-disturbed repetitions
-    std::optional<double> target;
-};
-
-std::vector<Row> build_table(const CollectingReporter& rep, const std::map<std::string, BenchId>& ids)
-{
-    std::vector<Row> rows;
-    std::map<std::string, std::pair<double, double>> by_name; // median, min
-    for (const char* family : kFamilies)
-        for (const char* precision : kPrecisions)
-            for (const char* method : kMethods) {
-                const std::string name = std::string(family) + "/" + precision + "/" + method;
-                if (!ids.count(name)) continue;
-                Row row;
-                row.id = ids.at(name);
-                const auto s = rep.samples().find(name);
-                if (s != rep.samples().end() && !s->second.empty()) {
-                    row.ns = median_of(s->second);
-                    row.samples = s->second.size();
-                    row.ns_min = *std::min_element(s->second.begin(), s->second.end());
-                    row.ns_max = *std::max_element(s->second.begin(), s->second.end());
-                } else if (rep.medians().count(name)) {
-                    // Only aggregates were reported (--benchmark_*_aggregates_only): no spread.
-                    row.ns = row.ns_min = row.ns_max = rep.medians().at(name).first;
-                    row.samples = rep.medians().at(name).second;
-                    row.spread_known = false;
-                } else {
-                    continue; // filtered out or failed
-                }
-                by_name[name] = {row.ns, row.ns_min};
-                rows.push_back(row);
-            }
-    for (Row& row : rows) {
-        const std::string naive = row.id.family + "/" + row.id.precision + "/" + sm::Naive::name;
-        if (by_name.count(naive) && row.ns > 0) {
-            row.ratio = by_name.at(naive).first / row.ns;
-            if (row.spread_known && row.ns_min > 0) row.ratio_min = by_name.at(naive).second / row.ns_min;
-        }
-        row.target = target_for(row.id.method);
-    }
-    return rows;
-}
-
-const char* status_of(const Row& r)
-{
-    if (!r.target) return "-";
-    if (!r.ratio) return "n/a";
-    return *r.ratio >= *r.target ? "PASS" : "MISS";
-}
-
-void print_table(std::FILE* out, const std::vector<Row>& rows)
-{
-    std::fprintf(out, "\nrayproof sphere methods: median ns per ray-sphere test (CPU time); ratio = "
-                "naive_time / method_time (>1: faster than naive)\n");
-    std::fprintf(out, "%-15s %-9s %-16s %10s %8s %8s %7s %9s %7s %4s\n", "family", "precision", "method",
-                "ns/test", "ratio", "target", "status", "min-ratio", "spread", "reps");
-    std::string last;
-    for (const Row& r : rows) {
-        const std::string group = r.id.family + r.id.precision;
-        if (!last.empty() && group != last) std::fprintf(out, "\n");
-        last = group;
-        char ratio[32] = "n/a", target[32] = "-", ratio_min[32] = "-", spread[32] = "-";
-        if (r.ratio) std::snprintf(ratio, sizeof ratio, "%.3f", *r.ratio);
-        if (r.target) std::snprintf(target, sizeof target, ">=%.2f", *r.target);
-        if (r.ratio_min) std::snprintf(ratio_min, sizeof ratio_min, "%.3f", *r.ratio_min);
-        if (r.spread_known && r.samples > 1)
-            std::snprintf(spread, sizeof spread, "%.1f%%", 100.0 * (r.ns_max - r.ns_min) / r.ns);
-        std::fprintf(out, "%-15s %-9s %-16s %10.3f %8s %8s %7s %9s %7s %4zu\n", r.id.family.c_str(),
-                    r.id.precision.c_str(), r.id.method.c_str(), r.ns, ratio, target, status_of(r),
-                    ratio_min, spread, r.samples);
-    }
-    std::fprintf(out, "(status compares the median ratio with the target and is informational only; "
-                "min-ratio = fastest naive / fastest method repetition; spread = (max - min) / "
-                "median)\n");
-    std::fflush(out);
-}
-
-nlohmann::json table_json(const std::vector<Row>& rows, const Options& o, std::size_t flake_spheres,
+nlohmann::json table_json(const std::vector<bench::Row>& rows, const Options& o, std::size_t flake_spheres,
                           std::size_t flake_rays)
 {
     using nlohmann::json;
@@ -496,23 +344,7 @@ nlohmann::json table_json(const std::vector<Row>& rows, const Options& o, std::s
     for (const char* m : kMethods)
         if (const auto t = target_for(m)) targets[m] = *t;
     j["targets"] = targets;
-    json out = json::array();
-    for (const Row& r : rows) {
-        json row;
-        row["family"] = r.id.family;
-        row["precision"] = r.id.precision;
-        row["method"] = r.id.method;
-        row["ns_per_test"] = r.ns;
-        row["ns_per_test_min"] = r.spread_known ? json(r.ns_min) : json(nullptr);
-        row["ns_per_test_max"] = r.spread_known ? json(r.ns_max) : json(nullptr);
-        row["repetitions"] = r.samples;
-        row["ratio_vs_naive"] = r.ratio ? json(*r.ratio) : json(nullptr);
-        row["ratio_vs_naive_min"] = r.ratio_min ? json(*r.ratio_min) : json(nullptr);
-        row["target"] = r.target ? json(*r.target) : json(nullptr);
-        row["status"] = r.target ? json(status_of(r)) : json(nullptr);
-        out.push_back(row);
-    }
-    j["rows"] = out;
+    j["rows"] = bench::rows_json(rows, table_style());
     return j;
 }
 
@@ -522,18 +354,7 @@ int main(int argc, char** argv)
 {
     std::vector<char*> rest;
     const Options opt = parse_own_flags(argc, argv, rest);
-
-    // Defaults go first so that the user's own --benchmark_* flags (parsed later) win.
-    static char reps_flag[] = "--benchmark_repetitions=5";
-    static char interleave_flag[] = "--benchmark_enable_random_interleaving=true";
-    std::vector<char*> args{rest[0]};
-    if (!has_flag(rest, "--benchmark_repetitions")) args.push_back(reps_flag);
-    if (!has_flag(rest, "--benchmark_enable_random_interleaving")) args.push_back(interleave_flag);
-    args.insert(args.end(), rest.begin() + 1, rest.end());
-    int bargc = static_cast<int>(args.size());
-    args.push_back(nullptr);
-    benchmark::Initialize(&bargc, args.data(), print_help);
-    if (benchmark::ReportUnrecognizedArguments(bargc, args.data())) return 1;
+    if (!bench::initialize_benchmark(rest, print_help)) return 1;
 
     PrecisionData<float> f;
     PrecisionData<double> d;
@@ -542,29 +363,17 @@ int main(int argc, char** argv)
     f.far_tiny = make_far_tiny_data<float>(opt);
     d.far_tiny = make_far_tiny_data<double>(opt);
 
-    std::map<std::string, BenchId> ids;
+    bench::Registry reg;
     for (const char* family : kFamilies) {
-        register_precision<float>(family, "float", f, ids);
-        register_precision<double>(family, "double", d, ids);
+        register_precision<float>(family, "float", f, reg);
+        register_precision<double>(family, "double", d, reg);
     }
 
-    CollectingReporter reporter(benchmark::CreateDefaultDisplayReporter());
-    benchmark::RunSpecifiedBenchmarks(&reporter);
-    benchmark::Shutdown();
-
-    const std::vector<Row> rows = build_table(reporter, ids);
+    const std::vector<bench::Row> rows = bench::run_and_print(reg, rest, table_style());
     if (rows.empty()) return 0; // --benchmark_list_tests, or a filter that matched nothing
-    // With --benchmark_format=json|csv stdout belongs to Google Benchmark; the table goes to
-    // stderr then.
-    const bool console = benchmark_format_is_console(rest);
-    print_table(console ? stdout : stderr, rows);
-    if (!opt.json_path.empty()) {
-        std::ofstream out(opt.json_path);
-        out << table_json(rows, opt, f.flake->spheres.size(), f.flake->rays.size()).dump(2) << '\n';
-        if (!out) {
-            std::fprintf(stderr, "rayproof-bench-sphere: cannot write %s\n", opt.json_path.c_str());
-            return 1;
-        }
-    }
+    if (!opt.json_path.empty() &&
+        !bench::write_json(opt.json_path, table_json(rows, opt, f.flake->spheres.size(), f.flake->rays.size()),
+                           "rayproof-bench-sphere"))
+        return 1;
     return 0;
 }
