@@ -150,3 +150,56 @@ TEST_CASE("regression: NaN normal of a double triangle whose cross product overf
         CHECK(detail::unit_vector(v, fb) == fb);
     }
 }
+
+// Bug 6: the watertight test decided each edge by the sign of its edge function computed from the
+// translated and sheared vertices as rounded in T. At a fold of a closed mesh that rounded
+// arrangement can put a ray outside both triangles although it crosses the surface: CGAL's
+// elephant (float-snapped), edge-aimed ray 59284 of the conformance mesh family crosses triangle
+// 1517 (vertices 1094, 1093, 712) at t ~ 0.9056 within rounding of its edge (712, 1094), where
+// the neighbour 5262 (2562, 1094, 712) is seen almost edge-on and folds back; the computed edge
+// function of that edge in 1517 was -1.1e-11 (exactly on the original coordinates the ray is
+// inside), and the ray hit nothing at its closest contact: a hole. Found by the full conformance
+// report (scale 1). Fixed: edge functions within their error bound of 0 are decided exactly.
+TEST_CASE("watertight float: elephant fold edge ray 59284", "[regression]")
+{
+    const Ray<float> r{{0x1.eb629cp-3f, 0x1.620988p-2f, 0x1.6f4ab4p-5f},
+                       {-0x1.6f6abp-5f, -0x1.09b1f8p-4f, 0x1.13eea2p-5f}};
+    const Vec3<float> v712(0x1.8a0f4ep-3f, 0x1.285942p-2f, 0x1.6889f8p-4f);
+    const Vec3<float> v1093(0x1.89c454p-3f, 0x1.37079ep-2f, 0x1.372474p-4f);
+    const Vec3<float> v1094(0x1.9f2fdcp-3f, 0x1.24ac2ap-2f, 0x1.1af1a4p-4f);
+    const Vec3<float> v2562(0x1.950092p-3f, 0x1.16e0d2p-2f, 0x1.1aaf5ep-4f);
+    const Triangle<float> t1517{v1094, v1093, v712}, t5262{v2562, v1094, v712};
+
+    // The mechanism: in the rounded sheared arrangement the edge (712, 1094) of 1517 (opposite
+    // v1093 = v1: the weight V) has a negative edge function, the other two positive.
+    {
+        const auto s = detail::make_watertight_shear(r.direction);
+        const auto w = detail::watertight_sheared_vertices(r.origin, t1517, s);
+        float e[3];
+        detail::watertight_edges(w, e);
+        CHECK(e[0] > 0);
+        CHECK(e[1] < 0);
+        CHECK(e[1] > -2e-11f);
+        CHECK(e[2] > 0);
+        CHECK(std::abs(e[1]) <= detail::watertight_edge_bound<float>(w)); // within rounding of 0
+    }
+    // The exact answer (certified): 1517 is crossed at t = 0x1.cfa45ap-1.
+    const auto c = intersect(r, t1517, triangle_method::certified);
+    REQUIRE(c.has_value());
+    CHECK(c->t == 0x1.cfa45ap-1f);
+    // watertight now hits 1517 there, with a t_error enclosing the exact t.
+    const auto h = intersect(r, t1517, triangle_method::watertight);
+    REQUIRE(h.has_value());
+    CHECK(std::abs(double(h->t) - double(c->t)) <= double(h->t_error) + double(c->t_error));
+    CHECK(occluded(r, t1517, triangle_method::watertight));
+    // Both triangles of the fold as a mesh: the closest hit is 1517's (index 0 here).
+    TriangleMesh<float> m;
+    m.vertices = {v1094, v1093, v712, v2562};
+    m.triangles = {{0, 1, 2}, {3, 0, 2}};
+    const auto mh = intersect(r, m, triangle_method::watertight);
+    REQUIRE(mh.has_value());
+    CHECK(mh->primitive == 0u);
+    CHECK(mh->t == h->t);
+    CHECK(intersect(r, t5262, triangle_method::certified).has_value() ==
+          intersect(r, t5262, triangle_method::watertight).has_value());
+}

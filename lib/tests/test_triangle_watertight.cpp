@@ -21,32 +21,13 @@
 using namespace rayproof_tri_test;
 namespace tmethod = rayproof::triangle_method;
 
-namespace {
-
-// The exact closed 2D point-in-triangle predicate of the origin against the sheared vertices
-// (x_i, y_i) as the method rounds them: signs of x_k y_j - y_k x_j not mixed, not all zero.
-template <class T>
-bool sheared_inside(const Ray<T>& r, const Triangle<T>& tri)
+TEMPLATE_TEST_CASE("watertight: inside test is the exact predicate on the original inputs; t_error encloses t",
+                   "[triangle][watertight]", float, double)
 {
-    namespace d = rayproof::detail;
-    const auto s = d::make_watertight_shear(r.direction);
-    const Vec3<T> v[3] = {tri.v0, tri.v1, tri.v2};
-    const auto w = d::make_watertight_vertices(r.origin, v, s);
-    constexpr int j[3] = {1, 2, 0}, k[3] = {2, 0, 1};
-    bool pos = false, neg = false;
-    for (int i = 0; i < 3; ++i) {
-        const int sg = (X(double(w.x[k[i]])) * X(double(w.y[j[i]])) - X(double(w.y[k[i]])) * X(double(w.x[j[i]]))).sign();
-        pos = pos || sg > 0;
-        neg = neg || sg < 0;
-    }
-    return !(pos && neg) && (pos || neg);
-}
-
-} // namespace
-
-TEMPLATE_TEST_CASE("watertight: inside test is the exact sheared predicate; t_error encloses t", "[triangle][watertight]",
-                   float, double)
-{
+    // The classification (edge signs certain beyond the bound, else decided exactly) is that of
+    // the exact triple products on the given coordinates: hits only where the line meets the
+    // closed triangle; a miss where it does is the interval test on the computed t. The case
+    // families include rays within 10^-12 of an edge and exactly through edges and vertices.
     using T = TestType;
     Rng rng(rayproof_test::test_seed(), 51);
     int finite_bounds = 0, hits = 0;
@@ -56,33 +37,69 @@ TEMPLATE_TEST_CASE("watertight: inside test is the exact sheared predicate; t_er
         if (!valid_inputs(r, tri)) continue;
         INFO(describe(r, tri));
         const auto h = rayproof::intersect(r, tri, tmethod::watertight);
-        const bool inside = sheared_inside(r, tri);
+        const ExactTriangle x(r, tri);
         if (h) {
             ++hits;
-            CHECK(inside);
-            const ExactTriangle x(r, tri);
+            CHECK(x.line_hits);
             CHECK(x.encloses(double(h->t), double(h->t_error)));
             if (std::isfinite(double(h->t_error))) {
                 ++finite_bounds;
                 if (h->t != T(0)) worst_rel = std::max(worst_rel, double(h->t_error) / std::abs(double(h->t)));
             }
-        } else if (inside) {
-            // A miss with the inside test passed must come from the interval test on the computed
-            // t: the exact t is then near an interval end (or the projection nearly degenerate).
-            const ExactTriangle x(r, tri);
-            if (x.line_hits && x.hit(r)) {
-                const double t = x.t_approx();
-                const double margin = 1e-3 * std::abs(t) + 1e-30;
-                const bool well_inside = t - margin > double(r.t_min) && t + margin <= double(r.t_max);
-                const double mag = std::abs(x.m.approx());
-                const double scale = glm::length(widen<double>(r.direction)) *
-                                     glm::length(glm::cross(widen<double>(tri.v1 - tri.v0), widen<double>(tri.v2 - tri.v0)));
-                if (well_inside && mag > 1e-3 * scale) CHECK(false);
-            }
+        } else if (x.line_hits && x.hit(r)) {
+            // Must come from the interval test on the computed t: the exact t is then near an
+            // interval end (or the triangle nearly edge-on, where t is ill-conditioned).
+            const double t = x.t_approx();
+            const double margin = 1e-3 * std::abs(t) + 1e-30;
+            const bool well_inside = t - margin > double(r.t_min) && t + margin <= double(r.t_max);
+            const double mag = std::abs(x.m.approx());
+            const double scale = glm::length(widen<double>(r.direction)) *
+                                 glm::length(glm::cross(widen<double>(tri.v1 - tri.v0), widen<double>(tri.v2 - tri.v0)));
+            if (well_inside && mag > 1e-3 * scale) CHECK(false);
         }
     }
     CAPTURE(hits, finite_bounds, worst_rel);
     CHECK(finite_bounds > hits / 2);
+}
+
+TEMPLATE_TEST_CASE("watertight: the edge bound encloses the edge functions of the original inputs",
+                   "[triangle][watertight]", float, double)
+{
+    // |e~_i - E_i| <= b for the fast path's e~ (and the wide path's), E_i = -w_i/|d_kz| exactly.
+    using T = TestType;
+    namespace d = rayproof::detail;
+    using W = d::triangle_wide_t<T>;
+    Rng rng(rayproof_test::test_seed(), 52);
+    int near = 0;
+    for (int n = 0; n < 20000; ++n) {
+        const auto [r, tri] = random_triangle_case<T>(rng);
+        if (!valid_inputs(r, tri)) continue;
+        INFO(describe(r, tri));
+        const auto s = d::make_watertight_shear(r.direction);
+        const auto w = d::watertight_sheared_vertices(r.origin, tri, s);
+        T e[3];
+        d::watertight_edges(w, e);
+        W ew[3];
+        int sg[3];
+        if (!d::watertight_exact_edges(w, ew, sg)) continue;
+        const T b = d::watertight_edge_bound<T>(w);
+        const W bw = d::watertight_edge_bound<W>(w);
+        const ExactTriangle x(r, tri);
+        const X dk = X(std::abs(double(r.direction[s.kz])));
+        for (int i = 0; i < 3; ++i) {
+            // |e - E| <= bound  <=>  |e·|d_kz| + w_i| <= bound·|d_kz|  (all exact in ExactFloat)
+            if (std::isfinite(double(e[i])) && std::isfinite(double(b)))
+                CHECK((xabs(X(double(e[i])) * dk + x.w[i]) - X(double(b)) * dk).sign() <= 0);
+            if (std::isfinite(double(bw))) {
+                const double ewd = double(ew[i]), bwd = double(bw); // W = long double: checked in double range
+                if (std::isfinite(ewd) && std::isfinite(bwd) && W(ewd) == ew[i])
+                    CHECK((xabs(X(ewd) * dk + x.w[i]) - X(bwd) * dk).sign() <= 0);
+            }
+            if (!(std::abs(e[i]) > b)) ++near;
+        }
+    }
+    CAPTURE(near);
+    CHECK(near > 0); // the near-edge families reach the exact fallback
 }
 
 TEMPLATE_TEST_CASE("watertight: t_error on a well-shaped hit is pbrt-sized", "[triangle][watertight]", float, double)

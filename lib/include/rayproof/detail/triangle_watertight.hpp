@@ -1,7 +1,9 @@
 // rayproof/detail/triangle_watertight.hpp — the machinery of the watertight ray–triangle method
 // (Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1), 2013): the per-ray
-// shear, the sheared vertices, the exact-sign fallback for the edge functions, and the t error
-// bound (after pbrt-v4 Triangle::Intersect, completed; derivation in docs/numerics_triangle_box.md).
+// shear, the sheared vertices, the error bound of the edge functions against the original inputs
+// (within it the method decides exactly), the exact-sign fallback for the edge functions, and the
+// t error bound (after pbrt-v4 Triangle::Intersect, completed; derivation in
+// docs/numerics_triangle_box.md).
 #pragma once
 
 #include <algorithm>
@@ -168,6 +170,31 @@ RAYPROOF_INLINE void watertight_edges(const WatertightVertices<T>& w, T e[3]) no
     e[0] = watertight_difference_of_products(w.x[2], w.y[1], w.y[2], w.x[1]);
     e[1] = watertight_difference_of_products(w.x[0], w.y[2], w.y[0], w.x[2]);
     e[2] = watertight_difference_of_products(w.x[1], w.y[0], w.y[1], w.x[0]);
+}
+
+/// A bound b on |e~_i - E_i| for all three edge functions, where e~_i is the value computed from
+/// w in T (watertight_edges) or in the wide type (watertight_exact_edges), and E_i the edge function
+/// in exact arithmetic on the ORIGINAL inputs with the exact shear (A = v - e, S_x = d_kx/d_kz,
+/// S_y = d_ky/d_kz, X = A_kx - S_x A_kz, Y = A_ky - S_y A_kz, E_0 = X_2 Y_1 - Y_2 X_1, ...), whose
+/// sign is that of the shear-independent triple product: E_i = -w_i/|d_kz| with
+/// w_i = d·((v_j - e) × (v_k - e)) (docs/numerics_triangle_box.md, "watertight: the exact edge
+/// fallback"). With S = max_i max(|x~_i|, |y~_i|, |a~_kz,i|) (exact):
+///   |e~_i - E_i| <= γ_34 S² + 13η,  evaluated as  b = fl(fl(fl(S·S)·γ_40) + 16η) >= that bound
+/// (each of the three roundings and any FMA contraction keeps b above it; S·S overflowing gives
+/// b = +inf, i.e. nothing is certain). So |e~_i| > b proves sign(e~_i) = sign(E_i). Computed in
+/// the evaluation type B (T on the fast path, the wide type on the fallback) with T's constants.
+template <class B, class T>
+RAYPROOF_INLINE B watertight_edge_bound(const WatertightVertices<T>& w) noexcept
+{
+    constexpr B c = static_cast<B>(gamma<T>(40));
+    constexpr B eta16 = static_cast<B>(underflow_eta<T>()) * B(16);
+    const auto m3 = [](T a, T b, T c3) {
+        const T ab = std::fabs(a) > std::fabs(b) ? std::fabs(a) : std::fabs(b);
+        return ab > std::fabs(c3) ? ab : std::fabs(c3);
+    };
+    const T s01 = std::max(m3(w.x[0], w.y[0], w.az[0]), m3(w.x[1], w.y[1], w.az[1]));
+    const B s = static_cast<B>(std::max(s01, m3(w.x[2], w.y[2], w.az[2])));
+    return s * s * c + eta16;
 }
 
 /// Exact signs of the edge functions of the (already rounded) sheared coordinates and their

@@ -7,6 +7,8 @@
 
 #include "rayproof/config.hpp"
 #include "rayproof/detail/materialize.hpp"
+#include "rayproof/detail/triangle_exact.hpp"
+#include "rayproof/detail/triangle_filter.hpp"
 #include "rayproof/detail/triangle_normal.hpp"
 #include "rayproof/detail/triangle_watertight.hpp"
 #include "rayproof/hit.hpp"
@@ -18,36 +20,40 @@ namespace rayproof::triangle_method {
 /// watertight — S. Woop, C. Benthin, I. Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1),
 /// 2013, non-culling: translate the vertices to the ray origin, permute (kz = dominant |d| axis,
 /// kx/ky swapped when d[kz] < 0) and shear so the ray becomes the +z axis, then the 2D edge
-/// functions U, V, W of the sheared x, y in T; if any is 0 (or, here, not finite) all three are
-/// recomputed with exact signs (double for float inputs as in the paper; ExactFloat for double);
-/// mixed signs -> miss; det = U + V + W == 0 -> miss; t = (U z0 + V z1 + W z2)/det with the
-/// paper's sign-safe comparison (the numerator's sign xor det's against t_min·|det|, t_max·|det|)
-/// and a final check t_min < t <= t_max on the reported t.
+/// functions U, V, W of the sheared x, y in T, each with a rigorous bound b on its error against
+/// the edge function of the original inputs (detail::watertight_edge_bound, about 40u·S², S the
+/// largest sheared/translated coordinate); proven mixed signs (beyond ±b) -> miss; all three
+/// beyond ±b -> det = U + V + W, t = (U z0 + V z1 + W z2)/det with the paper's sign-safe
+/// comparison (the numerator's sign xor det's against t_min·|det|, t_max·|det|) and a final check
+/// t_min < t <= t_max on the reported t. Otherwise the paper's fallback in the wide type (double
+/// for float, long double for double) with the same bound, and for an edge still within it the
+/// exact signs of the triple products d·((v_j - e) × (v_k - e)) in ExactFloat on the original
+/// coordinates (shared with certified: detail::triangle_exact_outcome), t then from the exact terms.
 ///
 /// Numerics contract:
-/// - Classification: the inside test is exactly the closed 2D point-in-triangle predicate of the
-///   sheared/translated vertex coordinates (x_i, y_i) as rounded in T — which depend only on the
-///   vertex and the ray. It is therefore *watertight*: two triangles sharing an edge or a vertex
-///   (the same vertex values) project to closed 2D triangles sharing exactly that edge/vertex, so no
-///   ray passes between them; a ray crossing a closed mesh through a shared edge or vertex hits at
-///   least one of the incident triangles (double hits are possible: both closed triangles contain
-///   a ray exactly on the projected edge). It is not the exact predicate on the original
-///   coordinates: near an edge, rounding of the translation and shear (relative ~u_T) decides; an
-///   exactly degenerate or edge-on triangle may be hit when rounding makes its projection
-///   non-degenerate (and vice versa).
+/// - Classification: exactly the closed-triangle predicate on the given float/double values (the
+///   signs of the three triple products not mixed, not all zero), as certified's: every sign is
+///   either proven by the bound or computed exactly. An edge-on ray (d exactly parallel to the
+///   plane) or an exactly degenerate triangle never hits. It is therefore *watertight*: a ray
+///   crossing a closed mesh through a shared edge or vertex hits at least one incident triangle,
+///   folds included; a ray exactly on an edge's line hits both closed triangles (double hits, as
+///   before). The half-open interval (t_min, t_max] is tested on the reported t (below), so the
+///   overall hit is exact up to t within t_error of an interval end.
 /// - The interval test uses the computed t (not exact). Hit::t_error bounds |t - t_exact| with
 ///   t_exact the exact ray parameter of the ORIGINAL triangle's plane (pbrt-v4's δx, δy, δz, δe
 ///   analysis, completed with the denominator's error and underflow terms; derivation in
 ///   docs/numerics_triangle_box.md); +inf when det does not dominate its error bound (nearly
 ///   edge-on rays, near-degenerate triangles). A forward bound: a few hundred u_T|t| for a
-///   triangle at a distance comparable to its size, growing with distance/size.
-/// - Domain: sheared coordinates must be finite (|v - e| well below the overflow threshold);
-///   outside it the method reports a miss. Overflow of det or of the t numerator, and magnitudes
-///   where its products may underflow (|det| or |num| < min_normal·2^(p+2)), take the wide path
+///   triangle at a distance comparable to its size, growing with distance/size. Hits decided by
+///   the exact fallback take t from the exact N, M: t_error about 7u_W|t| + the rounding to T.
+/// - Domain: none for the classification (sheared coordinates outside T's range take the exact
+///   fallback). Overflow of det or of the t numerator, and magnitudes where its products may
+///   underflow (|det| or |num| < min_normal·2^(p+2)), take the wide path
 ///   (double for float, long double for double), so tiny and huge coordinates keep their t.
 ///   Inputs: NaN/Inf anywhere, zero direction, t_min >= t_max: miss. Never a NaN or infinite t.
 /// - Hit::normal = unit((v1-v0)×(v2-v0)) (not flipped); Hit::u, v = V/det, W/det (the weights of
-///   v1, v2) as computed, within a few u_T of the sheared-space barycentrics.
+///   v1, v2) as computed, within a few u_T of the sheared-space barycentrics (exact-fallback hits:
+///   w_1/M, w_2/M from the exact terms).
 ///
 /// Per-ray form (Woop et al. §3 compute the permutation and shear once per ray, as Embree's
 /// precalculations do): prepare(ray) then intersect(prepared, tri) / occluded(prepared, tri) for
@@ -124,22 +130,24 @@ private:
         // Woop et al. §3: vertices translated to the origin, permuted and sheared by the ray's
         // prepared constants (the permutation as compile-time indices, the triangle read in place).
         const detail::WatertightVertices<T> w = detail::watertight_sheared_vertices(ray.origin, tri, p.shear);
-        // Edge functions U, V, W (the weights of v0, v1, v2) in T.
+        // Edge functions U, V, W (the weights of v0, v1, v2) in T, and the bound b on their error
+        // against the edge functions of the ORIGINAL inputs (detail::watertight_edge_bound): a
+        // value beyond ±b has the exact sign.
         T e[3];
         detail::watertight_edges(w, e);
-        // Mixed strict signs: a miss, decided before anything else. Rounding is monotone (overflow
-        // to ±inf included), so a computed e_i < 0 or > 0 (not zero, not NaN) has the exact sign
-        // of the edge function of the rounded x, y: the exact fallback would reject as well. lo, hi
-        // are two of the e_i (a NaN may hide from them: then no rejection here, the exact path
-        // decides), one branch for the common miss.
+        const T b = detail::watertight_edge_bound<T>(w);
+        // Proven mixed signs: a miss, decided before anything else (one branch for the common
+        // miss). lo, hi are two of the e_i (a NaN may hide from them, or make b NaN: then no
+        // rejection here, the fallback decides); ±inf beyond ±b is a proven sign as well (the
+        // rounded difference of two finite products is that large).
         const T lo01 = e[0] < e[1] ? e[0] : e[1], hi01 = e[0] > e[1] ? e[0] : e[1];
         const T lo = lo01 < e[2] ? lo01 : e[2], hi = hi01 > e[2] ? hi01 : e[2];
-        if ((lo < T(0)) & (hi > T(0))) return std::nullopt;
+        const T nb = -b;
+        if ((lo < nb) & (hi > b)) return std::nullopt;
         using detail::is_finite;
-        const bool fast = e[0] != T(0) && e[1] != T(0) && e[2] != T(0) && is_finite(e[0]) && is_finite(e[1]) &&
-                          is_finite(e[2]);
-        if (RAYPROOF_LIKELY(fast)) {
-            // Non-zero finite values of one sign: the exact signs agree.
+        // All three beyond +b or all beyond -b: one proven sign, the exact one. (A NaN hidden from
+        // lo, hi, or an infinite e_i, makes det non-finite: the wide path then decides.)
+        if (RAYPROOF_LIKELY((lo > b) | (hi < nb))) {
             const T det = e[0] + e[1] + e[2]; // same signs: no cancellation, non-zero
             T z[3];
             for (int i = 0; i < 3; ++i) z[i] = p.shear.sz * w.az[i];
@@ -162,8 +170,11 @@ private:
         return wide(p, tri, want_hit);
     }
 
-    // The paper's fallback, exact for both T: edge-function signs exact, det and t in the wide
-    // type W (no overflow of det, t or z = a_kz / d_kz there).
+    // The paper's fallback, made exact on the original inputs: the edge functions of the rounded
+    // sheared coordinates in the wide type W (exact signs of those, Woop et al. §3), each compared
+    // with the bound b; all three beyond ±b: their signs are the exact ones and det, t follow in W
+    // (no overflow of det, t or z = a_kz / d_kz there). Otherwise (an edge within rounding of the
+    // ray, or sheared coordinates outside T's range): the exact classification (exact()).
     template <class T>
     static RAYPROOF_NOINLINE std::optional<Hit<T>> wide(const Prepared<T>& p, const Triangle<T>& tri, bool want_hit) noexcept
     {
@@ -177,13 +188,14 @@ private:
         W e[3];
         int sg[3];
         try {
-            if (!detail::watertight_exact_edges(w, e, sg)) return std::nullopt;
+            if (!detail::watertight_exact_edges(w, e, sg)) return exact(p, tri, want_hit);
         } catch (...) { // std::bad_alloc in ExactFloat: nothing can be decided
             return std::nullopt;
         }
+        const W b = detail::watertight_edge_bound<W>(w);
+        if (!(std::abs(e[0]) > b && std::abs(e[1]) > b && std::abs(e[2]) > b)) return exact(p, tri, want_hit);
         if ((sg[0] < 0 || sg[1] < 0 || sg[2] < 0) && (sg[0] > 0 || sg[1] > 0 || sg[2] > 0)) return std::nullopt;
-        if (sg[0] == 0 && sg[1] == 0 && sg[2] == 0) return std::nullopt; // det == 0: edge-on or degenerate
-        const W det = e[0] + e[1] + e[2];
+        const W det = e[0] + e[1] + e[2]; // one sign, none zero
         const W dk = static_cast<W>(ray.direction[s.kz]);
         W z[3];
         for (int i = 0; i < 3; ++i) z[i] = static_cast<W>(w.az[i]) / dk;
@@ -196,6 +208,41 @@ private:
         Hit<T> h;
         if (want_hit) {
             fill<T, W>(h, w, z, e, det, t);
+            set_normal(h, p, tri);
+        }
+        return h;
+    }
+
+    // The exact fallback (valid inputs only): the signs of the triple products
+    // w_i = d·((v_j - e) × (v_k - e)) in ExactFloat on the original coordinates (E_i = -w_i/|d_kz|:
+    // the same classification, shear-independent), shared with the certified method
+    // (detail::triangle_exact_outcome): mixed signs or all zero (edge-on, degenerate) -> miss.
+    // A hit takes t, u, v from the exact N, M, w (rounded to W, detail::triangle_exact_t: about
+    // 7u_W|t|); the interval test is on the reported t, as on the other paths.
+    template <class T>
+    static RAYPROOF_NOINLINE std::optional<Hit<T>> exact(const Prepared<T>& p, const Triangle<T>& tri, bool want_hit) noexcept
+    {
+        using W = detail::triangle_wide_t<T>;
+        detail::ExactTriangleTerms x;
+        try {
+            // The outcome's own interval test is not used (x.m is set iff the line meets the
+            // closed triangle, whatever t is).
+            (void)detail::triangle_exact_outcome(detail::make_triangle_query<double>(p.ray, tri), &x);
+        } catch (...) { // std::bad_alloc in ExactFloat: no hit can be proven
+            return std::nullopt;
+        }
+        if (x.m.sign() == 0) return std::nullopt;
+        const detail::Enclosure<W> te = detail::triangle_exact_t<W>(x);
+        if (!(std::abs(te.t) <= static_cast<W>(std::numeric_limits<T>::max()))) return std::nullopt;
+        W rounding{};
+        const T t = detail::narrow<T>(te.t, rounding);
+        if (!in_interval(p.ray, t)) return std::nullopt;
+        Hit<T> h;
+        if (want_hit) {
+            h.t = t;
+            h.t_error = te.err == te.err ? detail::round_bound_up<T>(te.err + rounding) : std::numeric_limits<T>::infinity();
+            h.u = static_cast<T>(detail::triangle_exact_ratio<W>(x.w[1], x.m));
+            h.v = static_cast<T>(detail::triangle_exact_ratio<W>(x.w[2], x.m));
             set_normal(h, p, tri);
         }
         return h;
