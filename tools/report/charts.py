@@ -39,6 +39,25 @@ PLANAR = [("plane", "lecture", "#9467bd"), ("plane", "certified", "#4b2a6b"),
           ("box", "naive", "#d62728"), ("box", "robust", "#2ca02c")]
 
 
+# The curved shapes (issue 4): (shape, method) -> colour; the shape of a family by its name.
+CURVED = [("quadric", "naive", "#d62728"), ("quadric", "press", "#ff7f0e"), ("quadric", "geometric", "#1f77b4"),
+          ("torus", "naive", "#e377c2"), ("torus", "yuksel", "#17becf"), ("torus", "polished", "#2ca02c"),
+          ("patch", "newton", "#8c564b"), ("patch", "clipping", "#7f7f7f"),
+          ("csg", "csg_naive", "#bcbd22"), ("csg", "csg_geometric_press", "#000000")]
+
+
+def curved_shape_of(f):
+    if f.startswith("quadric_") or f in ("cone_apex", "ellipsoid_aspect"):
+        return "quadric"
+    if f.startswith("torus_"):
+        return "torus"
+    if f.startswith("bezier_"):
+        return "patch"
+    if f == "csg":
+        return "csg"
+    return None
+
+
 def is_sphere_family(f):
     return f in SPHERE_FAMILIES or f.startswith("flake_L")
 
@@ -115,10 +134,55 @@ def planar_speed_vs_accuracy(ax1, ax2, records):
         ax2.legend(fontsize=6, loc="best", ncol=2)
 
 
+def curved_speed_vs_accuracy(ax1, ax2, records):
+    """Third row: every quadric, torus, patch and CSG method, pooled over its shape's families
+    (ns per test averaged over them). Patches report |t - t_ref| in units of the patch tolerance
+    in the ULP fields (docs/conformance.md), so their points are on another scale."""
+    any_point = False
+    for shape, m, c in CURVED:
+        for p in ("float", "double"):
+            rows = [r for r in records if r["method"] == m and r["precision"] == p and curved_shape_of(r["family"]) == shape]
+            if not rows:
+                continue
+            ns = sum(r["ns_per_test"] for r in rows) / len(rows)
+            graded = [r for r in rows if not r["family"].endswith("_surface")]  # roots at t ~ 0: absolute only
+            graded = graded or rows
+            p99 = max(r["ulp_p99"] for r in graded)
+            umax = max(r["ulp_max"] for r in graded)
+            cases = sum(r["cases"] for r in rows)
+            bad = sum(r["false_hits"] + r["false_misses"] + r["wrong_closest"] for r in rows)
+            rate = bad / cases if cases else 0.0
+            mk = MARKERS[p]
+            label = f"{shape} {m} {p}"
+            ax1.scatter([ns], [max(p99, FLOOR)], color=c, marker=mk, s=60, label=label)
+            ax1.scatter([ns], [max(umax, FLOOR)], facecolors="none", edgecolors=c, marker=mk, s=90)
+            ax1.plot([ns, ns], [max(p99, FLOOR), max(umax, FLOOR)], color=c, lw=0.8, alpha=0.6)
+            ax2.scatter([ns], [max(rate, 1e-8)], color=c, marker=mk, s=60, label=label)
+            ax2.annotate(f"{bad}", (ns, max(rate, 1e-8)), textcoords="offset points", xytext=(5, 4), fontsize=7)
+            any_point = True
+    for ax in (ax1, ax2):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.set_xlabel("ns per test (mean over the shape's families)")
+    ax1.set_ylabel("t error [ULP; patches: tolerance units]\n(worst family p99 filled, max hollow;\n*_surface families left out)")
+    ax1.set_title("Curved shapes and CSG: speed versus accuracy")
+    ax2.set_ylabel("misclassified / cases (1e-8 = none)")
+    ax2.set_title("Curved shapes and CSG: false hits + misses + wrong closest")
+    if any_point:
+        ax2.legend(fontsize=6, loc="best", ncol=2)
+
+
 def speed_vs_accuracy(d, records):
     sphere = [r for r in records if is_sphere_family(r["family"])]
-    planar = [r for r in records if not is_sphere_family(r["family"])]
-    if planar:
+    planar = [r for r in records if not is_sphere_family(r["family"]) and curved_shape_of(r["family"]) is None]
+    curved = [r for r in records if curved_shape_of(r["family"]) is not None]
+    if curved:
+        fig, axes = plt.subplots(3, 2, figsize=(12, 14.4))
+        (ax1, ax2), (ax3, ax4), (ax5, ax6) = axes
+        planar_speed_vs_accuracy(ax3, ax4, planar)
+        curved_speed_vs_accuracy(ax5, ax6, curved)
+    elif planar:
         fig, axes = plt.subplots(2, 2, figsize=(12, 9.6))
         (ax1, ax2), (ax3, ax4) = axes
         planar_speed_vs_accuracy(ax3, ax4, planar)
