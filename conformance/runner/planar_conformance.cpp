@@ -10,6 +10,7 @@
 
 #include "candidate_bvh.hpp"
 #include "mesh_cases.hpp"
+#include "oracle_inputs.hpp"
 #include "planar_cases.hpp"
 #include "planar_oracle.hpp"
 #include "shape_runner.hpp"
@@ -20,25 +21,6 @@ namespace {
 namespace rc = rayproof::cases;
 namespace ro = rayproof::oracle;
 using Clock = std::chrono::steady_clock;
-
-template <class T>
-ro::RayInput ray_input(const Ray<T>& r)
-{
-    ro::RayInput in{};
-    for (int i = 0; i < 3; ++i) {
-        in.origin[i] = double(r.origin[i]);
-        in.direction[i] = double(r.direction[i]);
-    }
-    in.t_min = double(r.t_min);
-    in.t_max = double(r.t_max);
-    return in;
-}
-
-template <class T>
-ro::Point3 point(const Vec3<T>& v)
-{
-    return {double(v.x), double(v.y), double(v.z)};
-}
 
 ExactAnswer from(ro::PlanarVerdict v, const ro::ExactRoot& t)
 {

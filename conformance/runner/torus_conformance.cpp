@@ -19,6 +19,7 @@
 
 #include <rayproof/torus/intersect.hpp>
 
+#include "oracle_inputs.hpp"
 #include "parallel.hpp"
 #include "shape_runner.hpp"
 #include "statistics.hpp"
@@ -31,19 +32,6 @@ namespace {
 namespace rc = rayproof::cases;
 namespace ro = rayproof::oracle;
 using Clock = std::chrono::steady_clock;
-
-template <class T>
-ro::RayInput ray_input(const Ray<T>& r)
-{
-    ro::RayInput in{};
-    for (int i = 0; i < 3; ++i) {
-        in.origin[i] = double(r.origin[i]);
-        in.direction[i] = double(r.direction[i]);
-    }
-    in.t_min = double(r.t_min);
-    in.t_max = double(r.t_max);
-    return in;
-}
 
 template <class T>
 ro::TorusInput torus_input(const Torus<T>& t)

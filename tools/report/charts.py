@@ -90,6 +90,16 @@ def save(fig, d, name):
     plt.close(fig)
 
 
+def method_point(ax1, ax2, ns, p99, umax, bad, rate, c, mk, label):
+    """One method x precision on a speed-versus-accuracy row: p99 (filled) to max (hollow) t error
+    on ax1, the misclassified share with its count on ax2."""
+    ax1.scatter([ns], [max(p99, FLOOR)], color=c, marker=mk, s=60, label=label)
+    ax1.scatter([ns], [max(umax, FLOOR)], facecolors="none", edgecolors=c, marker=mk, s=90)
+    ax1.plot([ns, ns], [max(p99, FLOOR), max(umax, FLOOR)], color=c, lw=0.8, alpha=0.6)
+    ax2.scatter([ns], [max(rate, 1e-8)], color=c, marker=mk, s=60, label=label)
+    ax2.annotate(f"{bad}", (ns, max(rate, 1e-8)), textcoords="offset points", xytext=(5, 4), fontsize=7)
+
+
 def planar_speed_vs_accuracy(ax1, ax2, records):
     """Second row: every plane, polygon, triangle and box method (ns per test on its own
     family; triangles timed on the mesh families, boxes as the node test)."""
@@ -113,13 +123,7 @@ def planar_speed_vs_accuracy(ax1, ax2, records):
             cases = sum(r["cases"] for r in rows)
             bad = sum(r["false_hits"] + r["false_misses"] + r["wrong_closest"] for r in rows)
             rate = bad / cases if cases else 0.0
-            mk = MARKERS[p]
-            label = f"{shape} {m} {p}"
-            ax1.scatter([ns], [max(p99, FLOOR)], color=c, marker=mk, s=60, label=label)
-            ax1.scatter([ns], [max(umax, FLOOR)], facecolors="none", edgecolors=c, marker=mk, s=90)
-            ax1.plot([ns, ns], [max(p99, FLOOR), max(umax, FLOOR)], color=c, lw=0.8, alpha=0.6)
-            ax2.scatter([ns], [max(rate, 1e-8)], color=c, marker=mk, s=60, label=label)
-            ax2.annotate(f"{bad}", (ns, max(rate, 1e-8)), textcoords="offset points", xytext=(5, 4), fontsize=7)
+            method_point(ax1, ax2, ns, p99, umax, bad, rate, c, MARKERS[p], f"{shape} {m} {p}")
             any_point = True
     for ax in (ax1, ax2):
         ax.set_xscale("log")
@@ -152,13 +156,7 @@ def curved_speed_vs_accuracy(ax1, ax2, records):
             cases = sum(r["cases"] for r in rows)
             bad = sum(r["false_hits"] + r["false_misses"] + r["wrong_closest"] for r in rows)
             rate = bad / cases if cases else 0.0
-            mk = MARKERS[p]
-            label = f"{shape} {m} {p}"
-            ax1.scatter([ns], [max(p99, FLOOR)], color=c, marker=mk, s=60, label=label)
-            ax1.scatter([ns], [max(umax, FLOOR)], facecolors="none", edgecolors=c, marker=mk, s=90)
-            ax1.plot([ns, ns], [max(p99, FLOOR), max(umax, FLOOR)], color=c, lw=0.8, alpha=0.6)
-            ax2.scatter([ns], [max(rate, 1e-8)], color=c, marker=mk, s=60, label=label)
-            ax2.annotate(f"{bad}", (ns, max(rate, 1e-8)), textcoords="offset points", xytext=(5, 4), fontsize=7)
+            method_point(ax1, ax2, ns, p99, umax, bad, rate, c, MARKERS[p], f"{shape} {m} {p}")
             any_point = True
     for ax in (ax1, ax2):
         ax.set_xscale("log")
@@ -204,12 +202,7 @@ def speed_vs_accuracy(d, records):
             cases = sum(r["cases"] for r in graded)
             bad = sum(r["false_hits"] + r["false_misses"] + r["wrong_closest"] for r in graded)
             rate = bad / cases if cases else 0.0
-            c, mk = COLORS[m], MARKERS[p]
-            ax1.scatter([ns], [max(p99, FLOOR)], color=c, marker=mk, s=60, label=f"{m} {p}")
-            ax1.scatter([ns], [max(umax, FLOOR)], facecolors="none", edgecolors=c, marker=mk, s=90)
-            ax1.plot([ns, ns], [max(p99, FLOOR), max(umax, FLOOR)], color=c, lw=0.8, alpha=0.6)
-            ax2.scatter([ns], [max(rate, 1e-8)], color=c, marker=mk, s=60, label=f"{m} {p}")
-            ax2.annotate(f"{bad}", (ns, max(rate, 1e-8)), textcoords="offset points", xytext=(5, 4), fontsize=7)
+            method_point(ax1, ax2, ns, p99, umax, bad, rate, COLORS[m], MARKERS[p], f"{m} {p}")
     ax1.set_xlabel(f"ns per ray-sphere test ({fam}, brute force)")
     ax1.set_ylabel("t error [ULP] on the sphereflake levels\n(filled: worst level p99, hollow: max)")
     ax1.set_yscale("log")
