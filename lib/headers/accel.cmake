@@ -1,0 +1,4 @@
+# Acceleration: the traversal protocol and queries shared by every structure; the sphere tree.
+list(APPEND RAYPROOF_HEADERS
+  rayproof/accel/query.hpp
+)

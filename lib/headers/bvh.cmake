@@ -1,0 +1,3 @@
+# Acceleration: bvh.
+list(APPEND RAYPROOF_HEADERS
+)

@@ -1,0 +1,3 @@
+# Acceleration: grid.
+list(APPEND RAYPROOF_HEADERS
+)

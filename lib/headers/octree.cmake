@@ -1,0 +1,3 @@
+# Acceleration: octree.
+list(APPEND RAYPROOF_HEADERS
+)

@@ -1,0 +1,3 @@
+# Unit tests: acceleration, accel.
+list(APPEND RAYPROOF_UNIT_TEST_SOURCES
+)

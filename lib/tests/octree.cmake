@@ -1,0 +1,3 @@
+# Unit tests: acceleration, octree.
+list(APPEND RAYPROOF_UNIT_TEST_SOURCES
+)
