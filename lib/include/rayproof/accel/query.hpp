@@ -49,7 +49,11 @@ struct NoVisitor {
 /// i with r (the ray with t_max lowered to the best hit so far). Contract: the result is the hit
 /// with the smallest reported t among all primitives, equal t going to the lowest primitive index
 /// — exactly the brute-force answer over all primitives for any primitive routine whose result
-/// does not depend on t_max beyond the interval test (every rayproof method). Hit::primitive is
+/// does not depend on t_max beyond the interval test (naive, geometric, Möller–Trumbore,
+/// watertight, ...). A routine that refines its root inside the interval may report a slightly
+/// different t once t_max has been lowered to its own hit (the certified sphere method in double
+/// does: both values lie within its t_error of the exact root); the primitive is then the
+/// brute-force one up to ties within t_error, and t agrees within t_error. Hit::primitive is
 /// set to the index. A hit at t <= r.t_min (rounding) does not shrink the interval.
 template <class S, class T, class F, class V = NoVisitor>
 inline std::optional<Hit<T>> closest_hit(const S& s, const Ray<T>& ray, F&& hit_primitive, V&& visitor = {})
