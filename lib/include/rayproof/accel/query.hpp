@@ -64,6 +64,10 @@ inline std::optional<Hit<T>> closest_hit(const S& s, const Ray<T>& ray, F&& hit_
     // Step 1: every offered primitive is tested against the current best interval; the interval
     // shrinks to (t_min, best t] so that the structure prunes what lies behind.
     auto leaf = [&](std::uint32_t i, Ray<T>& q) -> bool {
+        // A structure that repeats primitives (grid, octree) may offer the current best again;
+        // re-testing it against its own t could only return the same hit or (for a routine that
+        // refines inside the interval) a value one rounding away — keep the first answer.
+        if (best && i == best->primitive) return false;
         std::optional<Hit<T>> h = hit_primitive(i, static_cast<const Ray<T>&>(q));
         if (h && (!best || h->t < best->t || (h->t == best->t && i < best->primitive))) {
             best = h;
