@@ -164,3 +164,14 @@ TEMPLATE_TEST_CASE("bounding_sphere contains every input sphere", "[bounding_sph
     CHECK(b1.radius >= one.radius);
     CHECK(double(b1.radius) <= 0.5 * (1 + 1e-6));
 }
+
+// Regression: centres ~1e-160 apart, where the squares in the distance are subnormal; the ball
+// used to come out smaller than the distance to both spheres (radius 0x1.5b4087a5f49ebp-529).
+TEST_CASE("bounding_sphere regression: subnormal squared distances", "[bounding_sphere]")
+{
+    const std::vector<Sphere<double>> in{
+        {{-0x1.7451b6bf739c2p-529, -0x1.8fa5c310a3378p-532, -0x1.ea789fea1b29p-529}, 0.0},
+        {{-0x1.315c5468981ccp-530, 0x1.a53b0b4ae64dap-529, -0x1.df32729ba90cp-533}, 0.0}};
+    const Sphere<double> b = rayproof::bounding_sphere(in.data(), in.data() + in.size());
+    for (const Sphere<double>& s : in) CHECK(contains_long_double(b, s));
+}

@@ -70,8 +70,8 @@ inline auto occluded(const Ray<T>& ray, const Bounded<Shape, T>& b, Method... m)
 }
 
 /// A ball containing every given sphere (centre of their bounding box; radius rounded up so that
-/// containment holds for the exact values: each distance is inflated by γ_8 and the sum rounded
-/// upward). Empty input gives an empty (radius 0) ball.
+/// containment holds for the exact values: each distance is inflated by γ_8 plus an underflow
+/// slack of sqrt(3η) and the sum rounded upward). Empty input gives an empty (radius 0) ball.
 template <class T>
 inline Sphere<T> bounding_sphere(const Sphere<T>* first, const Sphere<T>* last) noexcept
 {
@@ -82,10 +82,13 @@ inline Sphere<T> bounding_sphere(const Sphere<T>* first, const Sphere<T>* last) 
         hi = glm::max(hi, widen<double>(s->center) + double(s->radius));
     }
     const Vec3<T> c = Vec3<T>((lo + hi) * 0.5);
+    // Underflow: each square in the length may lose up to η (the smallest subnormal) absolutely,
+    // so the rounded length can fall short by at most sqrt(3η) beyond the relative γ_8 term.
+    const double underflow_slack = std::sqrt(3 * detail::underflow_eta<double>());
     double r = 0;
     for (const Sphere<T>* s = first; s != last; ++s) {
         const double dist = glm::length(widen<double>(s->center) - widen<double>(c));
-        r = std::max(r, detail::next_up(dist * (1 + detail::gamma<double>(8)) + double(s->radius)));
+        r = std::max(r, detail::next_up((dist * (1 + detail::gamma<double>(8)) + underflow_slack) + double(s->radius)));
     }
     return Sphere<T>{c, detail::round_bound_up<T>(r)};
 }
