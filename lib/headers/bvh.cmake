@@ -1,3 +1,10 @@
 # Acceleration: bvh.
 list(APPEND RAYPROOF_HEADERS
+  rayproof/accel/mesh.hpp
+  rayproof/bvh/build.hpp
+  rayproof/bvh/bvh.hpp
+  rayproof/bvh/primitives.hpp
+  rayproof/bvh/traverse.hpp
+  rayproof/detail/bvh_builder.hpp
+  rayproof/detail/bvh_traversal.hpp
 )

@@ -1,3 +1,4 @@
 # Unit tests: acceleration, bvh.
 list(APPEND RAYPROOF_UNIT_TEST_SOURCES
+  test_bvh.cpp
 )

@@ -46,15 +46,18 @@ struct NoVisitor {
 /// The closest hit along the ray among the primitives of `s`.
 ///
 /// `hit_primitive(std::uint32_t i, const Ray<T>& r) -> std::optional<Hit<T>>` intersects primitive
-/// i with r (the ray with t_max lowered to the best hit so far). Contract: the result is the hit
-/// with the smallest reported t among all primitives, equal t going to the lowest primitive index
-/// — exactly the brute-force answer over all primitives for any primitive routine whose result
-/// does not depend on t_max beyond the interval test (naive, geometric, Möller–Trumbore,
-/// watertight, ...). A routine that refines its root inside the interval may report a slightly
-/// different t once t_max has been lowered to its own hit (the certified sphere method in double
-/// does: both values lie within its t_error of the exact root); the primitive is then the
-/// brute-force one up to ties within t_error, and t agrees within t_error. Hit::primitive is
-/// set to the index. A hit at t <= r.t_min (rounding) does not shrink the interval.
+/// i with r (the ray with t_max lowered to the best reported t so far). Contract: a miss exactly
+/// when brute force over all primitives misses, for any primitive routine whose hit decision
+/// does not depend on t_max beyond the interval test; otherwise the hit with the smallest
+/// reported t, equal reported t going to the lowest index among the primitives tested. That is
+/// the brute-force primitive and t except for ties within rounding: a primitive whose exact t (or
+/// whose bounds' entry) lies just above the best *reported* t is pruned, although brute force
+/// might have computed the same reported t for it and preferred its lower index. Both answers
+/// then hit at the same exact t up to the two methods' rounding (the "tie band" the conformance
+/// suite allows). A routine that refines its root inside the interval (the certified sphere
+/// method in double) may likewise report a t one rounding away once t_max is its own hit.
+/// Hit::primitive is set to the index. A hit at t <= r.t_min (rounding) does not shrink the
+/// interval.
 template <class S, class T, class F, class V = NoVisitor>
 inline std::optional<Hit<T>> closest_hit(const S& s, const Ray<T>& ray, F&& hit_primitive, V&& visitor = {})
 {
