@@ -33,6 +33,9 @@ if(RAYPROOF_BUILD_CONFORMANCE OR RAYPROOF_BUILD_FUZZ OR RAYPROOF_BUILD_TOOLS)
   add_subdirectory(conformance/cases)
   add_subdirectory(tools/meshio) # mesh files via OpenMesh: conformance, fuzz and tools load meshes
 endif()
+if(RAYPROOF_BUILD_CONFORMANCE OR RAYPROOF_BUILD_TOOLS)
+  add_subdirectory(tools/embree) # Embree 3 adapter (required): conformance and benchmarks compare with it
+endif()
 if(RAYPROOF_BUILD_CONFORMANCE OR RAYPROOF_BUILD_FUZZ)
   add_subdirectory(conformance) # the oracle serves both; the runner only with CONFORMANCE
 endif()
