@@ -6,9 +6,14 @@
 set(RAYPROOF_ORACLE_CURVED_SOURCES "")
 set(RAYPROOF_ORACLE_CURVED_TESTS "")
 include("${CMAKE_CURRENT_SOURCE_DIR}/curved.cmake")
+# Acceleration structures (issue 5): the exact cell-sequence oracle lists its sources in accel.cmake.
+set(RAYPROOF_ORACLE_ACCEL_SOURCES "")
+set(RAYPROOF_ORACLE_ACCEL_TESTS "")
+include("${CMAKE_CURRENT_SOURCE_DIR}/accel.cmake")
 
 add_library(rayproof_oracle STATIC
   ${RAYPROOF_ORACLE_CURVED_SOURCES}
+  ${RAYPROOF_ORACLE_ACCEL_SOURCES}
   sphere_oracle.cpp
   exact_root.cpp
   ulp_error.cpp
@@ -39,6 +44,7 @@ rayproof_harness_options(rayproof_oracle)
 find_package(Catch2 REQUIRED)
 add_executable(rayproof_oracle_tests
   ${RAYPROOF_ORACLE_CURVED_TESTS}
+  ${RAYPROOF_ORACLE_ACCEL_TESTS}
   tests/main.cpp
   tests/test_solve.cpp
   tests/test_roots.cpp

@@ -8,7 +8,9 @@ rayproof_cgal_meshes() # sets RAYPROOF_CGAL_MESH_DIR
 configure_file(conformance_paths.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/conformance_paths.hpp" @ONLY)
 
 add_library(rayproof_conformance STATIC
+  accel_conformance.cpp
   bezier_conformance.cpp
+  cell_conformance.cpp
   contracts.cpp
   csg_conformance.cpp
   mesh_loading.cpp
@@ -21,7 +23,7 @@ add_library(rayproof::conformance ALIAS rayproof_conformance)
 target_include_directories(rayproof_conformance PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(rayproof_conformance
   PUBLIC rayproof::rayproof rayproof::cases rayproof::oracle
-  PRIVATE rayproof::meshio nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE rayproof::meshio rayproof::embree nlohmann_json::nlohmann_json Threads::Threads)
 rayproof_target_options(rayproof_conformance)
 rayproof_harness_options(rayproof_conformance)
 

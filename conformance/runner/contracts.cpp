@@ -1,5 +1,6 @@
 // conformance/runner/contracts.cpp
 #include "contracts.hpp"
+#include "accel_conformance.hpp" // acceleration families (issue 5)
 
 #include <cstdint>
 #include <sstream>
@@ -32,6 +33,8 @@ std::vector<ContractCheck> check_contracts(const Results& results)
     bool have_quadric_far = false, have_quadric_general = false; // quadrics
     std::uint64_t quadric_naive_far_wrong = 0, quadric_naive_general_misses = 0; // quadrics
     std::uint64_t torus_naive_far_wrong = 0; // tori
+    bool have_cells_aw_aimed = false;          // cell sequences
+    std::uint64_t cells_aw_aimed_mismatch = 0; // cell sequences
     for (const Row& row : results.rows) {
         const Record& r = row.record;
         const Diagnostics& d = row.diag;
@@ -110,6 +113,27 @@ std::vector<ContractCheck> check_contracts(const Results& results)
                         count("undecided (excluded)", d.bezier_undecided));
         }
         // ---- end Bézier patches -------------------------------------------------------------------
+        // ---- grid and octree cell sequences (issue 5; cell_conformance.hpp, docs/conformance.md
+        // "Grid and octree cell sequences") ------------------------------------------------------
+        // Every traversal: invalid rays visit nothing, no non-finite t_enter/t_exit (the checks
+        // above, from invalid_hits / nan_hits), indices in range, at most the hard cap of cells,
+        // non-decreasing intervals (bound_violations). The exact traversals (grid exact, octree
+        // exact), float and double: exactly the normative sequence. The others: measured only.
+        if (r.family.rfind("grid_", 0) == 0 || r.family.rfind("octree_", 0) == 0) {
+            add(out, r, "cells: indices in range, capped length, ordered intervals", d.bound_violations == 0,
+                count("rays with a breach", d.bound_violations));
+            if (r.method == "exact")
+                add(out, r, "cells: exact traversal equals the exact cell sequence",
+                    r.false_hits + r.false_misses + r.wrong_closest == 0,
+                    count("skipped", r.false_misses) + ", " + count("extra", r.false_hits) + ", " +
+                        count("wrong order", r.wrong_closest) + " of " + count("rays", r.cases));
+            if (r.method == "amanatides_woo" && r.family.size() > 6 &&
+                r.family.compare(r.family.size() - 6, 6, "_aimed") == 0 && r.family != "grid_1_aimed") {
+                have_cells_aw_aimed = true;
+                cells_aw_aimed_mismatch += r.false_hits + r.false_misses + r.wrong_closest;
+            }
+        }
+        // ---- end cell sequences ----------------------------------------------------------------------
         if (r.method == "robust" && r.family == "box_node")
             add(out, r, "conservative: no false misses", r.false_misses == 0, count("false misses", r.false_misses));
         if (r.method == "moller_trumbore" && mesh_family && r.family.size() > 7 &&
@@ -153,6 +177,14 @@ std::vector<ContractCheck> check_contracts(const Results& results)
             quadric_naive_far_wrong > 0 ? count("misclassified", quadric_naive_far_wrong)
                                         : "none: cases too easy or oracle wrong");
     }
+    if (have_cells_aw_aimed) { // cell sequences: the paper's one-axis step at ties must show
+        Record r;
+        r.method = "amanatides_woo";
+        r.family = "grid_*_aimed";
+        add(out, r, "sanity: Amanatides-Woo differs on rays through edges and corners", cells_aw_aimed_mismatch > 0,
+            cells_aw_aimed_mismatch > 0 ? count("rays with another sequence", cells_aw_aimed_mismatch)
+                                        : "none: aimed rays not really through edges/corners?");
+    }
     if (have_quadric_general) { // quadrics: naive loses the root of A = 0 (every ray against a plane)
         Record r;
         r.method = "naive";
@@ -177,6 +209,47 @@ std::vector<ContractCheck> check_contracts(const Results& results)
     }
     return out;
 }
+
+// ---- acceleration structures and Embree (issue 5; docs/conformance.md "Acceleration structures
+// and Embree") ----------------------------------------------------------------------------------
+// Every rayproof structure with the certified sphere method / the watertight triangle method:
+// conservative (no false misses for closest hit and any hit), transparent (bit-identical to brute
+// force with the same primitive method), t within t_error; spheres (certified: exact
+// classification) also no false hits. Embree rows: measured only, no check.
+std::vector<ContractCheck> check_accel_contracts(const AccelResults& results)
+{
+    std::vector<ContractCheck> out;
+    for (const AccelRow& a : results.rows) {
+        if (!a.rayproof) continue;
+        auto add_accel = [&](const std::string& contract, bool ok, const std::string& detail) {
+            out.push_back(ContractCheck{contract, a.method, "float", a.family, ok, detail});
+        };
+        add_accel("accel: no false misses (closest hit)", a.false_misses == 0,
+                  count("false misses", a.false_misses) + ", " + count("holes", a.holes));
+        add_accel("accel: no false misses (any hit vs exact occlusion)", a.occlusion_false_misses == 0,
+                  count("false misses", a.occlusion_false_misses));
+        add_accel("accel: structure transparent (bit-identical to brute force)", a.brute_mismatch == 0,
+                  count("mismatches", a.brute_mismatch));
+        add_accel("accel: t within t_error", a.bound_violations == 0, count("violations", a.bound_violations));
+        if (a.primitive == "triangle") // watertight: exact classification up to t at an interval end
+            add_accel("accel: watertight false hits / wrong closest only at an interval end",
+                      a.false_hits + a.wrong_closest == a.interval_end_errors,
+                      count("false hits", a.false_hits) + ", " + count("wrong closest", a.wrong_closest) + ", " +
+                          count("explained by t within t_error of t_min or t_max", a.interval_end_errors));
+        if (a.primitive == "sphere")
+            add_accel("accel: certified spheres, no false hits", a.false_hits == 0 && a.occlusion_false_hits == 0,
+                      count("false hits", a.false_hits) + ", " + count("occlusion false hits", a.occlusion_false_hits));
+    }
+    if (results.reference_checked > 0) {
+        ContractCheck c{"accel harness: culled brute-force reference == full brute force", "reference", "float",
+                        "accel_*", results.reference_mismatch == 0,
+                        count("mismatches", results.reference_mismatch) + " of " +
+                            count("sampled rays", results.reference_checked)};
+        out.push_back(c);
+    }
+    return out;
+}
+// ---- end acceleration ---------------------------------------------------------------------------
 
 bool all_passed(const std::vector<ContractCheck>& checks)
 {

@@ -7,7 +7,9 @@
 #include <CLI/CLI.hpp>
 
 #include "conformance_paths.hpp"
+#include "accel_conformance.hpp"
 #include "bezier_conformance.hpp"
+#include "cell_conformance.hpp"
 #include "contracts.hpp"
 #include "csg_conformance.hpp"
 #include "output.hpp"
@@ -34,7 +36,7 @@ int main(int argc, char** argv)
     app.add_option("--image-level", o.image_level, "Sphereflake level of the error image")->capture_default_str();
     app.add_option("--threads", o.threads, "Worker threads for the oracle passes")->capture_default_str();
     app.add_option("--min-time", o.min_timing_seconds, "Minimum seconds per timing loop")->capture_default_str();
-    app.add_option("--families", o.families, "Only these families (far_tiny grazing surface random degenerate flake flake_L<n> plane polygon triangle box mesh csg quadric quadric_random quadric_tangent quadric_axis quadric_far_tiny quadric_surface quadric_general cone_apex ellipsoid_aspect torus_tangent torus_axis torus_far torus_thin torus_surface torus_random bezier bezier_teapot_random bezier_teapot_silhouette bezier_teapot_crack bezier_teapot_camera bezier_random_patch bezier_image)")
+    app.add_option("--families", o.families, "Only these families (far_tiny grazing surface random degenerate flake flake_L<n> plane polygon triangle box mesh csg quadric quadric_random quadric_tangent quadric_axis quadric_far_tiny quadric_surface quadric_general cone_apex ellipsoid_aspect torus_tangent torus_axis torus_far torus_thin torus_surface torus_random bezier bezier_teapot_random bezier_teapot_silhouette bezier_teapot_crack bezier_teapot_camera bezier_random_patch bezier_image accel accel_flake accel_mesh accel_<scene> accel_<scene>_<kind> cells grid octree grid_<n> grid_<n>_aimed (n = 1 2 8 64 256 1024) grid_nonuniform grid_flat octree_6 octree_10)")
         ->delimiter(',');
     app.add_option("--methods", o.methods, "Only these methods")->delimiter(',');
     app.add_option("--out", out_dir, "Directory for conformance.json/.csv, contract.json, stability.csv, error images");
@@ -67,9 +69,14 @@ int main(int argc, char** argv)
         run_quadric_conformance(o, res, &cone_apex_bins);
         run_torus_conformance(o, res);
         run_bezier_conformance(o, res); // Bézier patches, teapot error image
-        const auto checks = check_contracts(res);
+        run_cell_conformance(o, res);   // grid and octree cell sequences (issue 5)
+        const AccelResults accel = run_accel_conformance(o, meshes, res); // structures and Embree (issue 5)
+        auto checks = check_contracts(res);
+        const auto accel_checks = check_accel_contracts(accel);
+        checks.insert(checks.end(), accel_checks.begin(), accel_checks.end());
         print_table(std::cout, res);
         print_watertightness(std::cout, res);
+        print_accel(std::cout, accel);
         std::cout << "\n";
         print_contracts(std::cout, checks);
         std::cout << "seed " << o.seed << ", scale " << o.scale << ", " << res.seconds << " s\n";
@@ -82,6 +89,8 @@ int main(int argc, char** argv)
             write_cone_apex_stability_csv(out_dir + "/cone_apex_stability.csv", cone_apex_bins);
             write_torus_stability_csv(out_dir + "/torus_stability.csv", res);
             write_watertightness_csv(out_dir + "/watertightness.csv", res);
+            write_cell_mismatch_csv(out_dir + "/cell_mismatch.csv", res); // grid/octree families
+            if (!accel.rows.empty()) write_accel_csv(out_dir + "/accel.csv", accel);
             write_error_images(out_dir, res);
             write_bezier_error_images(out_dir, res);
             std::cout << "wrote " << out_dir << "/{conformance.json,conformance.csv,contract.json,stability.csv}\n";

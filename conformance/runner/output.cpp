@@ -1,5 +1,6 @@
 // conformance/runner/output.cpp
 #include "output.hpp"
+#include "accel_conformance.hpp" // acceleration families (issue 5)
 
 #include <cstdio>
 #include <fstream>
@@ -228,5 +229,150 @@ void write_error_images(const std::string& dir, const Results& results)
             }
     }
 }
+
+// ---- acceleration structures and Embree (issue 5) ----------------------------------------------
+
+namespace {
+
+/// One method × scene × kind (or kind "all": every kind of the scene pooled).
+struct AccelPool {
+    const AccelRow* first = nullptr;
+    std::string kind;
+    AccelRow sum;
+    double closest_ns_total = 0, any_ns_total = 0; // Σ rays·ns
+};
+
+void add_pool(AccelPool& p, const AccelRow& r)
+{
+    if (!p.first) p.first = &r;
+    AccelRow& s = p.sum;
+    s.rays += r.rays;
+    s.false_hits += r.false_hits;
+    s.false_misses += r.false_misses;
+    s.wrong_closest += r.wrong_closest;
+    s.exact_ties += r.exact_ties;
+    s.band_ties += r.band_ties;
+    s.holes += r.holes;
+    s.nan_hits += r.nan_hits;
+    s.interval_end_errors += r.interval_end_errors;
+    s.bound_violations += r.bound_violations;
+    s.occlusion_false_hits += r.occlusion_false_hits;
+    s.occlusion_false_misses += r.occlusion_false_misses;
+    s.occluded_mismatch += r.occluded_mismatch;
+    s.brute_mismatch += r.brute_mismatch;
+    p.closest_ns_total += double(r.rays) * r.ns_closest;
+    p.any_ns_total += double(r.rays) * r.ns_any;
+}
+
+// Pools in first-appearance order: per method × scene ("all") and, if per_kind, × kind.
+std::vector<AccelPool> accel_pools(const AccelResults& results, bool per_kind)
+{
+    std::vector<AccelPool> pools;
+    std::map<std::string, std::size_t> at;
+    for (const AccelRow& r : results.rows) {
+        const std::string kind = per_kind ? r.kind : std::string("all");
+        const std::string key = r.method + '|' + r.scene + '|' + kind;
+        auto it = at.find(key);
+        if (it == at.end()) {
+            it = at.emplace(key, pools.size()).first;
+            pools.emplace_back();
+            pools.back().kind = kind;
+        }
+        add_pool(pools[it->second], r);
+    }
+    return pools;
+}
+
+double mrays(double rays, double ns_total) { return ns_total > 0 ? 1e3 * rays / ns_total : 0.0; }
+double rate(std::uint64_t n, std::uint64_t rays) { return rays ? double(n) / double(rays) : 0.0; }
+
+} // namespace
+
+void write_accel_csv(const std::string& path, const AccelResults& results)
+{
+    auto f = open_out(path);
+    f << "method,structure,primitive,scene,kind,rayproof,rays,mrays_per_s,mrays_per_s_any,false_miss_rate,"
+         "false_hit_rate,false_misses,false_hits,wrong_closest,exact_ties,band_ties,holes,occlusion_false_misses,"
+         "occlusion_false_hits,occluded_mismatch,brute_mismatch,interval_end_errors,build_seconds,memory_bytes,"
+         "bytes_per_primitive,primitives\n";
+    std::vector<AccelPool> pools = accel_pools(results, false);
+    const std::vector<AccelPool> kinds = accel_pools(results, true);
+    pools.insert(pools.end(), kinds.begin(), kinds.end());
+    for (const AccelPool& p : pools) {
+        const AccelRow& r = *p.first;
+        const AccelRow& s = p.sum;
+        f << r.method << ',' << r.structure << ',' << r.primitive << ',' << r.scene << ',' << p.kind << ','
+          << (r.rayproof ? 1 : 0) << ',' << s.rays << ',' << mrays(double(s.rays), p.closest_ns_total) << ','
+          << mrays(double(s.rays), p.any_ns_total) << ',' << rate(s.false_misses, s.rays) << ','
+          << rate(s.false_hits, s.rays) << ',' << s.false_misses << ',' << s.false_hits << ',' << s.wrong_closest
+          << ',' << s.exact_ties << ',' << s.band_ties << ',' << s.holes << ',' << s.occlusion_false_misses << ','
+          << s.occlusion_false_hits << ',' << s.occluded_mismatch << ',' << s.brute_mismatch << ','
+          << s.interval_end_errors << ',' << r.build_seconds << ',' << r.memory_bytes << ','
+          << (r.primitives ? double(r.memory_bytes) / double(r.primitives) : 0.0) << ',' << r.primitives << '\n';
+    }
+}
+
+void print_accel(std::ostream& os, const AccelResults& results)
+{
+    if (results.rows.empty()) return;
+    os << "\n== acceleration structures and Embree: closest hit vs the exact oracle (float, all ray kinds pooled) ==\n"
+          "(Mrays/s: one thread; occl: any-hit false misses/hits; brute: answers differing from brute force)\n";
+    char line[256];
+    std::snprintf(line, sizeof line, "%-26s %-18s %9s %8s %8s %8s %8s %9s %9s %7s %9s\n", "method", "scene", "rays",
+                  "Mrays/s", "f_miss", "f_hit", "wrong", "ties", "occl m/h", "brute", "build_ms");
+    os << line;
+    for (const AccelPool& p : accel_pools(results, false)) {
+        const AccelRow& r = *p.first;
+        const AccelRow& s = p.sum;
+        const std::string occl = std::to_string(s.occlusion_false_misses) + "/" + std::to_string(s.occlusion_false_hits);
+        std::snprintf(line, sizeof line, "%-26s %-18s %9llu %8s %8llu %8llu %8llu %8llu %9s %7s %9s\n",
+                      r.method.c_str(), r.scene.c_str(), (unsigned long long)s.rays,
+                      fmt(mrays(double(s.rays), p.closest_ns_total)).c_str(), (unsigned long long)s.false_misses,
+                      (unsigned long long)s.false_hits, (unsigned long long)s.wrong_closest,
+                      (unsigned long long)(s.exact_ties + s.band_ties), occl.c_str(),
+                      r.rayproof ? std::to_string(s.brute_mismatch).c_str() : "n/a", fmt(1e3 * r.build_seconds).c_str());
+        os << line;
+    }
+    os << "reference culling checked on " << results.reference_checked << " rays, "
+       << results.reference_mismatch << " mismatches; accel families " << results.seconds << " s\n";
+}
+// ---- end acceleration -----------------------------------------------------------------------------
+
+// ---- grid and octree cell sequences (issue 5; cell_conformance.hpp) ------------------------------
+namespace {
+
+// "grid_<n>[_aimed]" / "octree_<depth>" -> n (2^depth for octrees); 0 for other grid families.
+std::uint64_t cell_family_n(const std::string& f)
+{
+    const bool octree = f.rfind("octree_", 0) == 0;
+    const std::size_t at = octree ? 7 : 5;
+    std::size_t end = at;
+    while (end < f.size() && f[end] >= '0' && f[end] <= '9') ++end;
+    if (end == at) return 0;
+    const std::uint64_t v = std::stoull(f.substr(at, end - at));
+    return octree ? (std::uint64_t(1) << v) : v;
+}
+
+} // namespace
+
+void write_cell_mismatch_csv(const std::string& path, const Results& results)
+{
+    auto f = open_out(path);
+    f << "method,precision,family,structure,n,aimed,rays,mismatched,mismatch_share,skipped,extra,wrong_order,"
+         "invalid_reported,non_finite_t,contract_breaches,ns_per_ray\n";
+    for (const Row& row : results.rows) {
+        const Record& r = row.record;
+        const bool grid = r.family.rfind("grid_", 0) == 0, octree = r.family.rfind("octree_", 0) == 0;
+        if (!grid && !octree) continue;
+        const bool aimed = r.family.size() > 6 && r.family.compare(r.family.size() - 6, 6, "_aimed") == 0;
+        const std::uint64_t bad = r.false_misses + r.false_hits + r.wrong_closest;
+        f << r.method << ',' << r.precision << ',' << r.family << ',' << (grid ? "grid" : "octree") << ','
+          << cell_family_n(r.family) << ',' << (aimed ? 1 : 0) << ',' << r.cases << ',' << bad << ','
+          << (r.cases ? double(bad) / double(r.cases) : 0.0) << ',' << r.false_misses << ',' << r.false_hits << ','
+          << r.wrong_closest << ',' << row.diag.invalid_hits << ',' << row.diag.nan_hits << ','
+          << row.diag.bound_violations << ',' << r.ns_per_test << '\n';
+    }
+}
+// ---- end grid and octree cell sequences -------------------------------------------------------------
 
 } // namespace rayproof::conformance

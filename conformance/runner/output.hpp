@@ -30,6 +30,10 @@ void write_stability_csv(const std::string& path, const Results& results);
 /// watertightness.csv: method,precision,mesh,aim,rays,holes,touch_misses,duplicate_hits,
 /// excluded_edge_on,false_hits,wrong_closest,holes_per_million (mesh families only).
 void write_watertightness_csv(const std::string& path, const Results& results);
+/// cell_mismatch.csv (grid and octree families, issue 5): method,precision,family,structure,n,
+/// aimed,rays,mismatched,mismatch_share,skipped,extra,wrong_order,invalid_reported,non_finite_t,
+/// contract_breaches,ns_per_ray — n the nominal cells per axis (0 when the family has none).
+void write_cell_mismatch_csv(const std::string& path, const Results& results);
 /// error_image_<precision>.csv: x,y,oracle_hit,<method>_code,<method>_ulp,... per pixel.
 void write_error_images(const std::string& dir, const Results& results);
 

@@ -12,7 +12,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "accel_conformance.hpp"
 #include "bezier_conformance.hpp"
+#include "cell_conformance.hpp"
 #include "contracts.hpp"
 #include "conformance_paths.hpp"
 #include "csg_conformance.hpp"
@@ -85,6 +87,8 @@ int main(int argc, char** argv)
         run_quadric_conformance(o, res, &cone_apex_bins);
         run_torus_conformance(o, res);
         run_bezier_conformance(o, res); // Bézier patches; teapot error image at --image-size
+        run_cell_conformance(o, res);   // grid and octree cell sequences (issue 5)
+        const AccelResults accel = run_accel_conformance(o, meshes, res); // structures and Embree (issue 5)
         const auto checks = check_contracts(res);
         print_table(std::cout, res);
         print_watertightness(std::cout, res);
@@ -97,6 +101,8 @@ int main(int argc, char** argv)
         write_cone_apex_stability_csv(out_dir + "/cone_apex_stability.csv", cone_apex_bins);
         write_torus_stability_csv(out_dir + "/torus_stability.csv", res);
         write_watertightness_csv(out_dir + "/watertightness.csv", res);
+        write_cell_mismatch_csv(out_dir + "/cell_mismatch.csv", res); // grid/octree families
+        if (!accel.rows.empty()) write_accel_csv(out_dir + "/accel.csv", accel);
         write_error_images(out_dir, res);
         write_bezier_error_images(out_dir, res); // teapot_error_<prec>.csv
         int chart_rc = 0;
