@@ -94,3 +94,25 @@ rayproof_add_fuzzer(fuzz_torus
     SOURCES torus_fuzz.cpp
     LIBS rayproof::rayproof rayproof::oracle
     CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/torus" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/torus")
+
+# Grid traversals (amanatides_woo, exit_face, trial_plane, exact) on fuzzed rectilinear geometries
+# and rays (NaN/Inf/±0/subnormal): termination, indices in range, ordered intervals; the exact
+# traversal equals the exact cell-sequence oracle (cell_oracle.hpp).
+rayproof_add_fuzzer(fuzz_grid
+    SOURCES grid_fuzz.cpp
+    LIBS rayproof::rayproof rayproof::oracle
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/grid" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/grid")
+
+# Octree (exact and Revelles traversal) and bounding-sphere hierarchy (issue 5) with fuzzed
+# spheres and rays: termination, leaf-sequence invariants, closest hit equal to brute force.
+rayproof_add_fuzzer(fuzz_octree
+    SOURCES octree_fuzz.cpp
+    LIBS rayproof::rayproof
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/octree" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/octree")
+
+# BVH build and traversal (bvh/*.hpp) on fuzzed spheres, triangles and rays: conservative against
+# the exact segment-box answer, any/closest hit against brute force (certified methods).
+rayproof_add_fuzzer(fuzz_bvh
+    SOURCES bvh_fuzz.cpp
+    LIBS rayproof::rayproof
+    CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/bvh" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/bvh")
