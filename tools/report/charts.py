@@ -485,6 +485,126 @@ def teapot_error(d):
     return drawn
 
 
+# Grid and octree cell sequences (issue 5): traversal -> colour.
+CELL_METHODS = {"amanatides_woo": "#d62728", "exit_face": "#ff7f0e", "trial_plane": "#1f77b4",
+                "exact": "#000000", "revelles": "#2ca02c"}
+CELL_FLOOR = 1e-7  # where a zero mismatch share is drawn
+
+
+def cell_mismatch(d):
+    """Cell-sequence mismatch share versus grid size per traversal (float and double panels), from
+    cell_mismatch.csv: solid lines grid_<n> (random rays), dashed grid_<n>_aimed (rays exactly
+    through vertices, along edges and planes), octree rows as separate markers at 2^depth."""
+    path = os.path.join(d, "cell_mismatch.csv")
+    if not os.path.exists(path):
+        return False
+    with open(path) as f:
+        all_rows = list(csv.DictReader(f))
+    rows = [r for r in all_rows if int(r["n"]) > 0]
+    if not rows:
+        return False
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5), sharey=True)
+    for ax, p in zip(axes, ("float", "double")):
+        for k, (m, c) in enumerate(CELL_METHODS.items()):
+            zero = CELL_FLOOR * 1.25 ** k  # zeros staggered per method so that coinciding lines stay visible
+            for structure, aimed, ls, mk in (("grid", "0", "-", "o"), ("grid", "1", "--", "s"), ("octree", "0", ":", "*")):
+                rs = sorted((r for r in rows if r["method"] == m and r["precision"] == p and r["structure"] == structure
+                             and r["aimed"] == aimed), key=lambda r: int(r["n"]))
+                if not rs:
+                    continue
+                x = [int(r["n"]) for r in rs]
+                y = [float(r["mismatch_share"]) or zero for r in rs]
+                what = "octree" if structure == "octree" else ("aimed rays" if aimed == "1" else "random rays")
+                ax.plot(x, y, color=c, ls=ls, marker=mk, ms=5 if mk != "*" else 9, lw=1.2, label=f"{m}, {what}")
+        ax.set_xscale("log", base=2)
+        ax.set_yscale("log")
+        ax.set_ylim(CELL_FLOOR / 2, 1.5)
+        ax.set_xlabel("cells per axis (grid n³; octree: finest level 2^depth)")
+        ax.set_title(f"{p}")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("rays whose cell sequence differs from the exact one\n"
+                       f"(share; {CELL_FLOOR:g}–{CELL_FLOOR * 1.25 ** (len(CELL_METHODS) - 1):.1e} = none, staggered)")
+    axes[1].legend(fontsize=7, loc="lower right", ncol=2)
+    def rays_of(structure):
+        return sum(int(r["rays"]) for r in all_rows if r["method"] == "exact" and r["structure"] == structure)
+
+    fig.suptitle(f"Grid and octree traversals against the exact cell sequence (float + double: {rays_of('grid')} rays "
+                 f"per grid traversal, {rays_of('octree')} per octree traversal, all families)", fontsize=10)
+    fig.tight_layout()
+    save(fig, d, "cell_mismatch")
+    return True
+
+
+# Acceleration structures and Embree (issue 5): structure -> colour; scene -> marker.
+ACCEL_COLORS = {"bvh_binned": "#1f77b4", "bvh_sweep": "#17becf", "sphere_tree": "#2ca02c",
+                "sphere_tree_generic": "#98df8a", "grid": "#ff7f0e", "octree": "#9467bd",
+                "embree_fast": "#d62728", "embree_robust": "#7f0000"}
+ACCEL_MARKERS = ["o", "s", "^", "v", "D", "P", "X", "<", ">", "h", "*"]
+ACCEL_FLOOR = 1e-7  # where a zero false-miss rate is drawn
+
+
+def accel_speed_vs_accuracy(d):
+    """Mrays/s (one thread, closest hit) versus false-miss rate against the exact oracle, per
+    structure x scene (all ray kinds of the scene pooled), from accel.csv: rayproof's structures
+    (certified spheres / watertight triangles) and Embree default and ROBUST; spheres and
+    triangles panels. Zero false misses are drawn at ACCEL_FLOOR."""
+    path = os.path.join(d, "accel.csv")
+    if not os.path.exists(path):
+        return False
+    with open(path) as f:
+        every = list(csv.DictReader(f))
+    rows = [r for r in every if r["kind"] == "all"]
+    if not rows:
+        return False
+
+    def generic_mrays(r):
+        """Mrays/s over the kinds not aimed at decision boundaries (no vertex/edge/silhouette)."""
+        ks = [k for k in every if k["kind"] not in ("all", "vertex", "edge", "silhouette")
+              and k["method"] == r["method"] and k["scene"] == r["scene"] and float(k["mrays_per_s"]) > 0]
+        rays = sum(int(k["rays"]) for k in ks)
+        us = sum(int(k["rays"]) / float(k["mrays_per_s"]) for k in ks)
+        return rays / us if us > 0 else None
+    scenes = list(dict.fromkeys(r["scene"] for r in rows))
+    marker = {s: ACCEL_MARKERS[i % len(ACCEL_MARKERS)] for i, s in enumerate(scenes)}
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5.5))
+    for ax, prim, title in zip(axes, ("sphere", "triangle"), ("spheres (rayproof: certified)",
+                                                              "triangles (rayproof: watertight)")):
+        rs = [r for r in rows if r["primitive"] == prim]
+        for r in rs:
+            x = max(float(r["false_miss_rate"]), ACCEL_FLOOR)
+            y = float(r["mrays_per_s"])
+            c = ACCEL_COLORS.get(r["structure"], "#888888")
+            ax.scatter([x], [y], color=c, marker=marker[r["scene"]], s=50, alpha=0.85,
+                       edgecolors="black" if r["rayproof"] == "0" else "none")
+            g = generic_mrays(r)
+            if g:  # hollow: the same method on the scene's ordinary rays only
+                ax.scatter([x], [g], facecolors="none", edgecolors=c, marker=marker[r["scene"]], s=50, lw=0.8)
+                ax.plot([x, x], [y, g], color=c, lw=0.6, alpha=0.5)
+            if int(r["false_misses"]) > 0:
+                ax.annotate(r["false_misses"], (x, y), textcoords="offset points", xytext=(4, 3), fontsize=6)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlim(ACCEL_FLOOR / 3, 1)
+        ax.axvline(ACCEL_FLOOR * 3, color="#999999", lw=0.6, ls=":")
+        ax.set_xlabel(f"false-miss rate vs the exact oracle (closest hit; {ACCEL_FLOOR:g} = none; labels: count)")
+        ax.set_title(title)
+        ax.grid(True, which="both", alpha=0.3)
+        structures = list(dict.fromkeys(r["structure"] for r in rs))
+        handles = [plt.Line2D([], [], ls="", marker="o", color=ACCEL_COLORS.get(s, "#888888"), label=s)
+                   for s in structures]
+        handles += [plt.Line2D([], [], ls="", marker=marker[s], color="#444444", label=s)
+                    for s in dict.fromkeys(r["scene"] for r in rs)]
+        if handles:
+            ax.legend(handles=handles, fontsize=6, loc="best", ncol=2)
+    axes[0].set_ylabel("Mrays/s, one thread, closest hit\n(filled: all ray kinds of the scene; hollow: without\n"
+                       "the vertex/edge/silhouette-aimed kinds)")
+    rays = sum(int(r["rays"]) for r in rows)
+    fig.suptitle(f"Acceleration structures and Embree: speed versus false misses ({rays} ray queries)", fontsize=10)
+    fig.tight_layout()
+    save(fig, d, "accel_speed_vs_accuracy")
+    return True
+
+
 def check(d):
     """Fails (exit 1) unless the data has exactly the specified fields and the charts exist."""
     errors = []
@@ -509,6 +629,13 @@ def check(d):
     apex_csv = os.path.join(d, "cone_apex_stability.csv")
     if os.path.exists(apex_csv):  # quadrics: written only when cone_apex ran
         names.append("cone_apex_stability")
+    cells_csv = os.path.join(d, "cell_mismatch.csv")
+    if os.path.exists(cells_csv):  # grid/octree cell sequences: written whenever those families ran
+        with open(cells_csv) as f:
+            if any(int(r["n"]) > 0 for r in csv.DictReader(f)):
+                names.append("cell_mismatch")
+    if os.path.exists(os.path.join(d, "accel.csv")):  # acceleration families (issue 5)
+        names.append("accel_speed_vs_accuracy")
     for name in names:
         for ext in ("png", "svg"):
             p = os.path.join(d, f"{name}.{ext}")
@@ -538,6 +665,8 @@ def main(argv):
     cone_apex_stability(d)
     torus_stability(d)
     teapot_error(d)
+    cell_mismatch(d)
+    accel_speed_vs_accuracy(d)
     print(f"charts written to {os.path.abspath(d)}")
     return 0
 
