@@ -1,15 +1,23 @@
 // rayproof/rayproof.hpp — everything.
 #pragma once
 
+#include "rayproof/accel/mesh.hpp"
+#include "rayproof/accel/query.hpp"
+#include "rayproof/accel/sphere_tree.hpp"
 #include "rayproof/bezier/intersect.hpp"
 #include "rayproof/bounding_sphere.hpp"
 #include "rayproof/box/intersect.hpp"
+#include "rayproof/bvh/build.hpp"
+#include "rayproof/bvh/primitives.hpp"
+#include "rayproof/bvh/traverse.hpp"
 #include "rayproof/camera.hpp"
 #include "rayproof/config.hpp"
 #include "rayproof/csg/intersect.hpp"
+#include "rayproof/grid/traverse.hpp"
 #include "rayproof/hit.hpp"
 #include "rayproof/mesh/bounding_box.hpp"
 #include "rayproof/mesh/intersect.hpp"
+#include "rayproof/octree/traverse.hpp"
 #include "rayproof/plane/intersect.hpp"
 #include "rayproof/polygon/intersect.hpp"
 #include "rayproof/polygon/make_polygon.hpp"
