@@ -39,3 +39,26 @@ add_test(NAME rayproof-bench-curved-smoke
   COMMAND rayproof-bench-curved --quick --benchmark_min_time=0.01 --benchmark_repetitions=1
           --json "${CMAKE_CURRENT_BINARY_DIR}/bench-curved-smoke.json")
 set_tests_properties(rayproof-bench-curved-smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
+
+# rayproof-bench-accel: Mrays/s of every acceleration structure (BVH binned/sweep, sphere tree,
+# grid, octree) against Embree 3 fast and robust on the sphereflake as spheres and as triangles
+# (docs/benchmarks.md, "Acceleration structures versus Embree"). RAYPROOF_BENCH_NATIVE adds
+# -march=native to this target only, so that any AVX2/AVX-512 code paths of the library (chosen
+# at compile time) and the compiler's vectorisation use the host's ISA; turn it off for a binary
+# that runs on any x86-64. Embree (the adapter rayproof::embree, tools/embree) is required.
+option(RAYPROOF_BENCH_NATIVE "Compile rayproof-bench-accel with -march=native" ON)
+find_package(Threads REQUIRED)
+add_executable(rayproof-bench-accel accel_bench.cpp)
+target_link_libraries(rayproof-bench-accel PRIVATE
+  rayproof::rayproof rayproof::cases rayproof::embree benchmark::benchmark nlohmann_json::nlohmann_json
+  Threads::Threads)
+if(RAYPROOF_BENCH_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # (rayproof::rayproof itself adds -ffp-contract=off: no FMA contraction behind the bounds.)
+  target_compile_options(rayproof-bench-accel PRIVATE -march=native)
+endif()
+rayproof_target_options(rayproof-bench-accel)
+
+add_test(NAME rayproof-bench-accel-smoke
+  COMMAND rayproof-bench-accel --quick --benchmark_min_time=0.01 --benchmark_repetitions=1
+          --json "${CMAKE_CURRENT_BINARY_DIR}/bench-accel-smoke.json")
+set_tests_properties(rayproof-bench-accel-smoke PROPERTIES LABELS bench-smoke TIMEOUT 300)
