@@ -66,7 +66,8 @@ RAYPROOF_INLINE bool bvh_fast_domain(const Bvh<T>& bvh, const Ray<T>& ray) noexc
 /// and clipped to [t_min, t_max]; children are visited front to back by padded entry from an
 /// explicit stack of bvh_max_depth entries (proven sufficient, see bvh.hpp); ray.t_max is
 /// re-read before every node and before a stacked node is entered, so a functor that lowers it
-/// (closest hit) prunes everything behind.
+/// (closest hit) prunes everything behind. Both children of a node are tested together, inline,
+/// with the nearer-first order and the stack push branch-free; leaves are offered out of line.
 ///
 /// Numerics contract: conservative — every primitive whose stored box the exact segment
 /// {o + t d : t_min <= t <= t_max} meets (t_max = +inf meaning the largest finite T, t_max as

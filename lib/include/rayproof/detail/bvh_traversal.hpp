@@ -84,29 +84,49 @@ RAYPROOF_INLINE bool bvh_slab(const BvhRay<W>& r, const BvhNode<T>& n, W t_max, 
 template <class V>
 inline constexpr bool bvh_visits_v = !std::is_same_v<std::decay_t<V>, NoVisitor>;
 
+/// The two children c, c + 1 of an interior node against the current segment: the slab test of
+/// each (Cull) or "entered at t_min" (no culling). Forced inline: as an out-of-line call (GCC
+/// did not inline the former per-node lambda) the node test was a third of the traversal time.
+/// (An SSE2 test of both children at once, bit-identical to this, measured ~10% slower on the
+/// sphereflake: the traversal is latency-bound, the transposes cost more than they save.)
+template <class W, bool Cull, class T>
+RAYPROOF_INLINE void bvh_test_children(const BvhRay<W>& r, const BvhNode<T>* c, W t_max, W& e0, W& e1, bool& h0,
+                                       bool& h1) noexcept
+{
+    if constexpr (Cull) {
+        h0 = bvh_slab(r, c[0], t_max, e0);
+        h1 = bvh_slab(r, c[1], t_max, e1);
+    } else {
+        (void)c, (void)t_max;
+        e0 = e1 = r.t_min;
+        h0 = h1 = true;
+    }
+}
+
+/// Offers prims[0 .. count) to the leaf functor; true when it asked to stop. Kept out of line:
+/// leaves are reached rarely (under one offer per primary ray on the sphereflake) and inlining
+/// the primitive routine into the node loop made the loop slower (register pressure, measured).
+template <class T, class Leaf>
+RAYPROOF_NOINLINE bool bvh_offer_leaf(const std::uint32_t* prims, std::uint32_t count, Ray<T>& ray, Leaf& leaf)
+{
+    for (std::uint32_t k = 0; k < count; ++k)
+        if (leaf(prims[k], ray)) return true;
+    return false;
+}
+
 /// The traversal loop. Cull = false tests nothing (every node entered: the brute-force fallback
 /// for rays whose bounds no available type can prove). Nodes with out-of-range children or
 /// primitive ranges, or deeper than bvh_max_depth, are skipped (a malformed tree never causes
-/// undefined behaviour or a stack overflow; build_bvh never makes one).
+/// undefined behaviour or a stack overflow; build_bvh never makes one). The visitor calls are
+/// compiled out for NoVisitor.
 template <class W, bool Cull, class T, class Leaf, class Visitor>
 inline void bvh_traverse(const Bvh<T>& bvh, Ray<T>& ray, Leaf& leaf, Visitor& visitor)
 {
+    constexpr bool visits = bvh_visits_v<Visitor>;
     const BvhRay<W> r = make_bvh_ray<W>(ray);
     const BvhNode<T>* nodes = bvh.nodes.data();
     const std::uint32_t* prims = bvh.primitives.data();
     const std::size_t node_count = bvh.nodes.size(), prim_count = bvh.primitives.size();
-    auto test = [&](std::uint32_t k, W t_max, W& t_enter) -> bool {
-        if constexpr (Cull)
-            return bvh_slab(r, nodes[k], t_max, t_enter);
-        else
-            return (void)t_max, t_enter = r.t_min, true;
-    };
-    auto visit = [&](std::uint32_t k, int depth, bool entered) {
-        if constexpr (bvh_visits_v<Visitor>)
-            visitor(BvhVisit<T>{k, depth, nodes[k].box(), entered, nodes[k].is_leaf()});
-        else
-            (void)k, (void)depth, (void)entered;
-    };
     struct Entry {
         std::uint32_t node;
         int depth;
@@ -117,48 +137,56 @@ inline void bvh_traverse(const Bvh<T>& bvh, Ray<T>& ray, Leaf& leaf, Visitor& vi
     // suffice for any tree of depth <= bvh_max_depth (deeper nodes are not descended into).
     Entry stack[bvh_max_depth];
     int sp = 0;
-    W t0;
-    const bool root = test(0, bvh_t_max<W>(ray), t0);
-    visit(0, 0, root);
-    if (!root) return;
+    {
+        W t0 = r.t_min;
+        const bool root = !Cull || bvh_slab(r, nodes[0], bvh_t_max<W>(ray), t0);
+        if constexpr (visits) visitor(BvhVisit<T>{0, 0, nodes[0].box(), root, nodes[0].is_leaf()});
+        if (!root) return;
+    }
     std::uint32_t cur = 0;
     int depth = 0;
     for (;;) {
         const BvhNode<T>& n = nodes[cur];
-        bool descended = false;
-        if (n.count != 0) {
-            // Leaf: every primitive in it; the functor may lower ray.t_max or stop.
-            if (n.index <= prim_count && n.count <= prim_count - n.index)
-                for (std::uint32_t k = n.index, e = n.index + n.count; k < e; ++k)
-                    if (leaf(prims[k], ray)) return;
-        } else if (n.index < node_count - 1 && depth < bvh_max_depth) {
-            // Interior: both children against the current segment (t_max re-read), nearer first.
-            const W t_max = bvh_t_max<W>(ray);
-            const std::uint32_t c0 = n.index, c1 = n.index + 1;
-            W e0, e1;
-            const bool h0 = test(c0, t_max, e0), h1 = test(c1, t_max, e1);
-            if (!h0) visit(c0, depth + 1, false);
-            if (!h1) visit(c1, depth + 1, false);
-            if (h0 || h1) {
-                std::uint32_t next = h0 ? c0 : c1;
-                if (h0 && h1) {
-                    const bool swap = e1 < e0;
-                    next = swap ? c1 : c0;
-                    stack[sp++] = Entry{swap ? c0 : c1, depth + 1, swap ? e0 : e1};
+        if (n.count == 0) {
+            if (RAYPROOF_LIKELY(n.index < node_count - 1 && depth < bvh_max_depth)) {
+                // Interior: both children against the current segment (t_max re-read), nearer first.
+                const std::uint32_t c0 = n.index;
+                W e0, e1;
+                bool h0, h1;
+                bvh_test_children<W, Cull>(r, nodes + c0, bvh_t_max<W>(ray), e0, e1, h0, h1);
+                if constexpr (visits) {
+                    const BvhNode<T>& n0 = nodes[c0];
+                    const BvhNode<T>& n1 = nodes[c0 + 1];
+                    if (!h0) visitor(BvhVisit<T>{c0, depth + 1, n0.box(), false, n0.is_leaf()});
+                    if (!h1) visitor(BvhVisit<T>{c0 + 1, depth + 1, n1.box(), false, n1.is_leaf()});
                 }
-                visit(next, depth + 1, true);
-                cur = next;
-                ++depth;
-                descended = true;
+                if (h0 | h1) {
+                    // Branch-free order and push: next is the hit child (the nearer of two); the
+                    // far one is written to stack[sp] always and kept (sp + 1) only if both hit
+                    // (sp < bvh_max_depth here: the stack invariant, depth < bvh_max_depth).
+                    const bool both = h0 & h1;
+                    const bool second = both ? e1 < e0 : h1;
+                    const std::uint32_t next = c0 + (second ? 1u : 0u);
+                    stack[sp] = Entry{c0 + (second ? 0u : 1u), depth + 1, second ? e0 : e1};
+                    sp += both ? 1 : 0;
+                    if constexpr (visits)
+                        visitor(BvhVisit<T>{next, depth + 1, nodes[next].box(), true, nodes[next].is_leaf()});
+                    cur = next;
+                    ++depth;
+                    continue;
+                }
             }
+        } else if (n.index <= prim_count && n.count <= prim_count - n.index) {
+            // Leaf: every primitive in it; the functor may lower ray.t_max or stop.
+            if (bvh_offer_leaf(prims + n.index, n.count, ray, leaf)) return;
         }
-        if (descended) continue;
         // Pop: the entry is still worth entering only if it starts before the current t_max.
         for (;;) {
             if (sp == 0) return;
             const Entry e = stack[--sp];
             const bool still = e.t_enter <= bvh_t_max<W>(ray);
-            visit(e.node, e.depth, still);
+            if constexpr (visits)
+                visitor(BvhVisit<T>{e.node, e.depth, nodes[e.node].box(), still, nodes[e.node].is_leaf()});
             if (still) {
                 cur = e.node;
                 depth = e.depth;
