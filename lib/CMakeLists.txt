@@ -18,6 +18,11 @@ target_sources(rayproof INTERFACE
   FILE_SET HEADERS BASE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/include" FILES ${_rayproof_header_paths})
 target_compile_features(rayproof INTERFACE cxx_std_17)
 target_link_libraries(rayproof INTERFACE glm::glm)
+# Every error bound in rayproof (gamma(n), the filters, the certified methods) assumes that each
+# operation is rounded separately. Contracting a*b+c into one FMA breaks that assumption (clang
+# contracts inside expressions by default; GCC does in GNU mode), so consumers inherit
+# -ffp-contract=off through this INTERFACE target. Code that needs an FMA calls std::fma.
+target_compile_options(rayproof INTERFACE "$<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>")
 
 # ---- install / find_package(rayproof) -------------------------------------------------------
 include(CMakePackageConfigHelpers)
