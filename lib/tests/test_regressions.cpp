@@ -181,7 +181,7 @@ TEST_CASE("watertight float: elephant fold edge ray 59284", "[regression]")
         CHECK(e[1] < 0);
         CHECK(e[1] > -2e-11f);
         CHECK(e[2] > 0);
-        CHECK(std::abs(e[1]) <= detail::watertight_edge_bound<float>(w)); // within rounding of 0
+        CHECK(std::abs(e[1]) <= detail::watertight_edge_bound<float>(w, s)); // within rounding of 0
     }
     // The exact answer (certified): 1517 is crossed at t = 0x1.cfa45ap-1.
     const auto c = intersect(r, t1517, triangle_method::certified);

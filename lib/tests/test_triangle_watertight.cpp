@@ -82,8 +82,8 @@ TEMPLATE_TEST_CASE("watertight: the edge bound encloses the edge functions of th
         W ew[3];
         int sg[3];
         if (!d::watertight_exact_edges(w, ew, sg)) continue;
-        const T b = d::watertight_edge_bound<T>(w);
-        const W bw = d::watertight_edge_bound<W>(w);
+        const T b = d::watertight_edge_bound<T>(w, s);
+        const W bw = d::watertight_edge_bound<W>(w, s);
         const ExactTriangle x(r, tri);
         const X dk = X(std::abs(double(r.direction[s.kz])));
         for (int i = 0; i < 3; ++i) {
@@ -100,6 +100,54 @@ TEMPLATE_TEST_CASE("watertight: the edge bound encloses the edge functions of th
     }
     CAPTURE(near);
     CHECK(near > 0); // the near-edge families reach the exact fallback
+}
+
+TEMPLATE_TEST_CASE("watertight: the edge bound of small far triangles scales with extent times distance",
+                   "[triangle][watertight]", float, double)
+{
+    // Triangles of extent h at distance r from the eye (h/r down to 2^-12, as a flake's small
+    // icosphere triangles): the bound is about 48u·h·r (not 40u·r², which exceeds the edge
+    // functions ~h² there), it still encloses the exact edge functions of the original inputs,
+    // and the fast path decides the rays aimed inside (the centroid) without the fallback.
+    using T = TestType;
+    namespace d = rayproof::detail;
+    Rng rng(rayproof_test::test_seed(), 53);
+    int centroid_rays = 0, centroid_decided = 0;
+    for (int n = 0; n < 4000; ++n) {
+        const double r = std::ldexp(rng.uniform(1, 2), rng.integer(0, 10));
+        const double h = r * std::ldexp(1.0, -rng.integer(4, 12));
+        const Vec3<double> c = glm::normalize(rng.in_cube() + Vec3<double>(0, 0, 1e-3)) * r;
+        const Triangle<T> tri{Vec3<T>(c + h * rng.in_cube()), Vec3<T>(c + h * rng.in_cube()), Vec3<T>(c + h * rng.in_cube())};
+        const Vec3<double> v0(tri.v0), v1(tri.v1), v2(tri.v2);
+        const bool to_centroid = rng.coin();
+        Vec3<double> target = (v0 + v1 + v2) / 3.0;
+        if (!to_centroid) target = v0 + rng.uniform() * (v1 - v0) + std::ldexp(h, -rng.integer(0, 40)) * rng.in_cube();
+        const Ray<T> ray{Vec3<T>(0, 0, 0), Vec3<T>(target), T(0), std::numeric_limits<T>::infinity()};
+        if (!valid_inputs(ray, tri)) continue;
+        INFO(describe(ray, tri));
+        const auto s = d::make_watertight_shear(ray.direction);
+        const auto w = d::watertight_sheared_vertices(ray.origin, tri, s);
+        T e[3];
+        d::watertight_edges(w, e);
+        const T b = d::watertight_edge_bound<T>(w, s);
+        REQUIRE(std::isfinite(double(b)));
+        CHECK(double(b) <= 64 * double(rayproof::detail::unit_roundoff<T>()) * (2 * h) * (2 * r)); // L <= ~2h, Z <= ~2r
+        const ExactTriangle x(ray, tri);
+        const X dk = X(std::abs(double(ray.direction[s.kz])));
+        bool all = true;
+        for (int i = 0; i < 3; ++i) {
+            CHECK((xabs(X(double(e[i])) * dk + x.w[i]) - X(double(b)) * dk).sign() <= 0);
+            all = all && std::abs(e[i]) > b;
+        }
+        // (a nearly edge-on triangle can leave the centroid within the bound: not counted)
+        const Vec3<double> nrm = glm::cross(v1 - v0, v2 - v0);
+        if (to_centroid && std::abs(glm::dot(glm::normalize(nrm), glm::normalize(target))) > 0.1) {
+            ++centroid_rays;
+            centroid_decided += all;
+        }
+    }
+    CAPTURE(centroid_rays, centroid_decided);
+    CHECK(centroid_decided >= centroid_rays - centroid_rays / 100);
 }
 
 TEMPLATE_TEST_CASE("watertight: t_error on a well-shaped hit is pbrt-sized", "[triangle][watertight]", float, double)

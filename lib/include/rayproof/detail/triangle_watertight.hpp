@@ -28,11 +28,15 @@ namespace rayproof::detail {
 /// from the origin and t = z. perm = 2·kz + (1 if swapped) names the permutation (kx, ky, kz) in
 /// use (one of six), so the per-triangle code reads the vertices through compile-time indices
 /// (watertight_sheared_vertices) instead of runtime indices into registers.
+/// edge_k is the per-ray coefficient of the shear's error in the edge bound
+/// (watertight_edge_bound): fl(fl(γ_12·σ) + 4η) with σ = max(|sx|, |sy|) (the rounded shear),
+/// which is >= (1 + γ_6)(γ_5 σ + 2η).
 template <class T>
 struct WatertightShear {
     int kx = 0, ky = 1, kz = 2;
     int perm = 4;
     T sx = T(0), sy = T(0), sz = T(0);
+    T edge_k = std::numeric_limits<T>::infinity();
 };
 
 template <class T>
@@ -49,6 +53,10 @@ RAYPROOF_INLINE WatertightShear<T> make_watertight_shear(const Vec3<T>& d) noexc
     s.sx = d[s.kx] / d[s.kz];
     s.sy = d[s.ky] / d[s.kz];
     s.sz = T(1) / d[s.kz];
+    // (An invalid direction may give any value here: such a ray never hits, see is_valid.)
+    const T asx = std::fabs(s.sx), asy = std::fabs(s.sy);
+    const T sigma = asx > asy ? asx : asy;
+    s.edge_k = gamma<T>(12) * sigma + T(4) * underflow_eta<T>();
     return s;
 }
 
@@ -178,23 +186,37 @@ RAYPROOF_INLINE void watertight_edges(const WatertightVertices<T>& w, T e[3]) no
 /// S_y = d_ky/d_kz, X = A_kx - S_x A_kz, Y = A_ky - S_y A_kz, E_0 = X_2 Y_1 - Y_2 X_1, ...), whose
 /// sign is that of the shear-independent triple product: E_i = -w_i/|d_kz| with
 /// w_i = d·((v_j - e) × (v_k - e)) (docs/numerics_triangle_box.md, "watertight: the exact edge
-/// fallback"). With S = max_i max(|x~_i|, |y~_i|, |a~_kz,i|) (exact):
-///   |e~_i - E_i| <= γ_34 S² + 13η,  evaluated as  b = fl(fl(fl(S·S)·γ_40) + 16η) >= that bound
-/// (each of the three roundings and any FMA contraction keeps b above it; S·S overflowing gives
-/// b = +inf, i.e. nothing is certain). So |e~_i| > b proves sign(e~_i) = sign(E_i). Computed in
-/// the evaluation type B (T on the fast path, the wide type on the fallback) with T's constants.
+/// fallback"). The error of each sheared coordinate is bounded on its own (translation, shear
+/// quotient, shear product, subtraction):
+///   |x~_i - X_i| <= γ_2|x~_i| + (γ_5 σ + 2η)|a~_kz,i| + 2η,  σ = max(|sx~|, |sy~|)  (y alike),
+/// so with L = max_i max(|x~_i|, |y~_i|) (the sheared extent about the ray), Z = max_i |a~_kz,i|,
+/// δ = γ_2 L + ζ, ζ = (γ_5 σ + 2η) Z + 2η:
+///   |e~_i - E_i| <= 2γ_2 L² + 4Lδ + 2δ² + 3η <= γ_16 L² + 2ζ(2(1 + γ_2)L + ζ) + 3η,
+/// which scales with L·Z (extent times distance), not with max(L, Z)². Evaluated (all operands
+/// >= 0, constants chosen so that every rounding, underflow and FMA contraction keeps b above the
+/// bound) as  ζ~ = fl(k·Z + 5η) with k = s.edge_k >= (1 + γ_6)(γ_5 σ + 2η),
+/// m~ = fl(fl(2(1 + γ_12))·L + ζ~),  b = fl(fl(fl(L·L)·γ_24) + fl(2ζ~·m~)) + 8η;  an overflow
+/// gives b = +inf (nothing is certain), a NaN b proves nothing either. So |e~_i| > b proves
+/// sign(e~_i) = sign(E_i). Computed in the evaluation type B (T on the fast path, the wide type
+/// on the fallback) with T's constants and the per-ray k rounded in T.
 template <class B, class T>
-RAYPROOF_INLINE B watertight_edge_bound(const WatertightVertices<T>& w) noexcept
+RAYPROOF_INLINE B watertight_edge_bound(const WatertightVertices<T>& w, const WatertightShear<T>& s) noexcept
 {
-    constexpr B c = static_cast<B>(gamma<T>(40));
-    constexpr B eta16 = static_cast<B>(underflow_eta<T>()) * B(16);
-    const auto m3 = [](T a, T b, T c3) {
-        const T ab = std::fabs(a) > std::fabs(b) ? std::fabs(a) : std::fabs(b);
-        return ab > std::fabs(c3) ? ab : std::fabs(c3);
+    constexpr B c_ll = static_cast<B>(gamma<T>(24));
+    constexpr B c_l = static_cast<B>(T(2) * (T(1) + gamma<T>(12)));
+    constexpr B eta5 = static_cast<B>(underflow_eta<T>()) * B(5);
+    constexpr B eta8 = static_cast<B>(underflow_eta<T>()) * B(8);
+    const auto m2 = [](T a, T b) {
+        const T fa = std::fabs(a), fb = std::fabs(b);
+        return fa > fb ? fa : fb;
     };
-    const T s01 = std::max(m3(w.x[0], w.y[0], w.az[0]), m3(w.x[1], w.y[1], w.az[1]));
-    const B s = static_cast<B>(std::max(s01, m3(w.x[2], w.y[2], w.az[2])));
-    return s * s * c + eta16;
+    const T l01 = std::max(m2(w.x[0], w.y[0]), m2(w.x[1], w.y[1]));
+    const T z01 = std::max(std::fabs(w.az[0]), std::fabs(w.az[1]));
+    const B l = static_cast<B>(std::max(l01, m2(w.x[2], w.y[2])));
+    const B z = static_cast<B>(std::max(z01, std::fabs(w.az[2])));
+    const B zeta = static_cast<B>(s.edge_k) * z + eta5;
+    const B m = c_l * l + zeta;
+    return (l * l * c_ll + (zeta + zeta) * m) + eta8;
 }
 
 /// Exact signs of the edge functions of the (already rounded) sheared coordinates and their

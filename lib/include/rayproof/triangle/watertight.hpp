@@ -21,8 +21,9 @@ namespace rayproof::triangle_method {
 /// 2013, non-culling: translate the vertices to the ray origin, permute (kz = dominant |d| axis,
 /// kx/ky swapped when d[kz] < 0) and shear so the ray becomes the +z axis, then the 2D edge
 /// functions U, V, W of the sheared x, y in T, each with a rigorous bound b on its error against
-/// the edge function of the original inputs (detail::watertight_edge_bound, about 40u·S², S the
-/// largest sheared/translated coordinate); proven mixed signs (beyond ±b) -> miss; all three
+/// the edge function of the original inputs (detail::watertight_edge_bound: each sheared
+/// coordinate's error bounded on its own, about 48u·L·Z + 24u·L², L the triangle's sheared extent
+/// about the ray, Z its largest translated depth); proven mixed signs (beyond ±b) -> miss; all three
 /// beyond ±b -> det = U + V + W, t = (U z0 + V z1 + W z2)/det with the paper's sign-safe
 /// comparison (the numerator's sign xor det's against t_min·|det|, t_max·|det|) and a final check
 /// t_min < t <= t_max on the reported t. Otherwise the paper's fallback in the wide type (double
@@ -135,7 +136,7 @@ private:
         // value beyond ±b has the exact sign.
         T e[3];
         detail::watertight_edges(w, e);
-        const T b = detail::watertight_edge_bound<T>(w);
+        const T b = detail::watertight_edge_bound<T>(w, p.shear);
         // Proven mixed signs: a miss, decided before anything else (one branch for the common
         // miss). lo, hi are two of the e_i (a NaN may hide from them, or make b NaN: then no
         // rejection here, the fallback decides); ±inf beyond ±b is a proven sign as well (the
@@ -192,7 +193,7 @@ private:
         } catch (...) { // std::bad_alloc in ExactFloat: nothing can be decided
             return std::nullopt;
         }
-        const W b = detail::watertight_edge_bound<W>(w);
+        const W b = detail::watertight_edge_bound<W>(w, s);
         if (!(std::abs(e[0]) > b && std::abs(e[1]) > b && std::abs(e[2]) > b)) return exact(p, tri, want_hit);
         if ((sg[0] < 0 || sg[1] < 0 || sg[2] < 0) && (sg[0] > 0 || sg[1] > 0 || sg[2] > 0)) return std::nullopt;
         const W det = e[0] + e[1] + e[2]; // one sign, none zero
