@@ -10,6 +10,8 @@
 #include "rayproof/bvh/build.hpp"
 #include "rayproof/bvh/primitives.hpp"
 #include "rayproof/bvh/traverse.hpp"
+#include "rayproof/bvh/wide.hpp"
+#include "rayproof/bvh/wide_traverse.hpp"
 #include "rayproof/camera.hpp"
 #include "rayproof/config.hpp"
 #include "rayproof/csg/intersect.hpp"
