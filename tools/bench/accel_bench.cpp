@@ -12,7 +12,8 @@
 // `shadow` are found with rayproof's BVH (binned) and the robust method (certified spheres,
 // watertight triangles).
 //
-// Rows: structure x primitive method — bvh_binned, bvh_sweep, sphere_tree (the flake's own
+// Rows: structure x primitive method — bvh_binned, bvh_sweep, bvh_wide8 (8-wide, collapsed from
+// bvh_binned), sphere_tree (the flake's own
 // hierarchy; spheres only), grid (exact traversal), octree; spheres with geometric (the fastest
 // method without naive's systematic false hits) and certified, triangles with watertight and
 // moller_trumbore — plus embree/fast and embree/robust (rayproof::embree adapter). Every row is
@@ -24,7 +25,7 @@
 // machine the two agree for one thread, so 2t/1t is the speed-up there. Repetitions default
 // to 5 with random interleaving (ratio_table.hpp); the table reports medians and ratios within the run:
 // rayproof / Embree robust and / Embree fast at the same thread count, and 2-thread / 1-thread.
-// Targets (issue 5, informational, never the exit status): bvh_binned with the robust method
+// Targets (issue 5, informational, never the exit status): bvh_binned and bvh_wide8 with the robust method
 // >= 1.2x embree/robust and >= 1.0x embree/fast on primary, shuffled and diffuse rays; every
 // row's 2-thread/1-thread >= 1.9x.
 //
@@ -64,6 +65,8 @@
 #include <rayproof/bvh/build.hpp>
 #include <rayproof/bvh/primitives.hpp>
 #include <rayproof/bvh/traverse.hpp>
+#include <rayproof/bvh/wide.hpp>
+#include <rayproof/bvh/wide_traverse.hpp>
 #include <rayproof/grid/grid.hpp>
 #include <rayproof/grid/traverse.hpp>
 #include <rayproof/mesh/access.hpp>
@@ -607,7 +610,9 @@ std::vector<ThroughputRow> pivot(const std::vector<bench::Row>& rows)
 
 bool targets_apply(const ThroughputRow& r)
 {
-    return r.method == "bvh_binned/" + robust_method(r.shape) && r.family != "shadow";
+    // Both the binary tree and the 8-wide tree collapsed from it carry the targets.
+    const std::string m = robust_method(r.shape);
+    return (r.method == "bvh_binned/" + m || r.method == "bvh_wide8/" + m) && r.family != "shadow";
 }
 
 constexpr double kTargetVsRobust = 1.2, kTargetVsFast = 1.0, kTargetThreads = 1.9;
@@ -689,7 +694,7 @@ void print_tables(std::FILE* out, const Report& rep, const Options& o, const std
                      status(speedup, kTargetThreads));
     }
     std::fprintf(out,
-                 "(targets, informational: bvh_binned/<robust method> >= %.1fx embree/robust (rob) and >= %.1fx "
+                 "(targets, informational: bvh_binned and bvh_wide8 /<robust method> >= %.1fx embree/robust (rob) and >= %.1fx "
                  "embree/fast (fast) on primary, shuffled, diffuse; every row 2t/1t >= %.1fx (thr))\n",
                  kTargetVsRobust, kTargetVsFast, kTargetThreads);
     std::fflush(out);
@@ -828,6 +833,13 @@ int main(int argc, char** argv)
             }
         }
     }
+    // The 8-wide BVH collapsed from the binned tree (its build time is binned build + collapse).
+    rayproof::WideBvh<float, 8> bvh_wide8[2];
+    for (int k = 0; k < 2; ++k) {
+        const double s = min_seconds(opt.build_reps, [&] { bvh_wide8[k] = rayproof::collapse_bvh<8>(bvh_binned[k]); });
+        record_build(sc[k].shape, "bvh_wide8", "collapse of bvh_binned", s, rayproof::memory_bytes(bvh_wide8[k]),
+                     (k == 0 ? sphere_boxes : triangle_boxes).size());
+    }
     rayproof::SphereTree<float> sphere_tree;
     {
         const double s = min_seconds(opt.build_reps, [&] { sphere_tree = rayproof::build_sphere_tree(scenes.flake); });
@@ -915,6 +927,8 @@ int main(int argc, char** argv)
         });
     }
     add_traversal_only_row(reg, sph, "bvh_binned", &bvh_binned[0], &clipped[0]);
+    add_sphere_row<rayproof::WideBvh<float, 8>, sm::Geometric>(reg, sph, "bvh_wide8", &bvh_wide8[0], &spheres);
+    add_sphere_row<rayproof::WideBvh<float, 8>, sm::Certified>(reg, sph, "bvh_wide8", &bvh_wide8[0], &spheres);
     add_sphere_row<rayproof::SphereTree<float>, sm::Geometric>(reg, sph, "sphere_tree", &sphere_tree, &spheres);
     add_sphere_row<rayproof::SphereTree<float>, sm::Certified>(reg, sph, "sphere_tree", &sphere_tree, &spheres);
     add_sphere_row<rayproof::Grid<float>, sm::Geometric>(reg, sph, "grid", &grid[0], &spheres);
@@ -926,6 +940,8 @@ int main(int argc, char** argv)
     add_triangle_row<rayproof::Bvh<float>, trm::Watertight>(reg, tri, "bvh_sweep", &bvh_sweep[1], &mesh);
     add_triangle_row<rayproof::Bvh<float>, trm::MollerTrumbore>(reg, tri, "bvh_sweep", &bvh_sweep[1], &mesh);
     add_traversal_only_row(reg, tri, "bvh_binned", &bvh_binned[1], &clipped[1]);
+    add_triangle_row<rayproof::WideBvh<float, 8>, trm::Watertight>(reg, tri, "bvh_wide8", &bvh_wide8[1], &mesh);
+    add_triangle_row<rayproof::WideBvh<float, 8>, trm::MollerTrumbore>(reg, tri, "bvh_wide8", &bvh_wide8[1], &mesh);
     add_triangle_row<rayproof::Grid<float>, trm::Watertight>(reg, tri, "grid", &grid[1], &mesh);
     add_triangle_row<rayproof::Grid<float>, trm::MollerTrumbore>(reg, tri, "grid", &grid[1], &mesh);
     add_triangle_row<rayproof::Octree<float>, trm::Watertight>(reg, tri, "octree", &octree[1], &mesh);
