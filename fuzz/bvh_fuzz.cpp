@@ -155,7 +155,13 @@ void check_closest(const std::optional<Hit<T>>& a, const std::optional<Hit<T>>& 
     if (a.has_value() != b.has_value()) fail("closest hit: BVH and brute force disagree on hit/miss");
     if (!a) return;
     if (a->primitive == b->primitive) {
-        if (!(a->t == b->t)) fail("closest hit: same primitive, different t");
+        // A certified method refines its root inside the current interval, and the BVH lowers
+        // t_max in another order than brute force: the same primitive may then report a t that
+        // differs within the two t_error (closest_hit's contract, accel/query.hpp). Regression:
+        // fuzz/regressions/bvh/certified_same_primitive_t_within_error.
+        const bool within = std::isfinite(a->t_error) && std::isfinite(b->t_error) &&
+                            std::abs(double(a->t) - double(b->t)) <= double(a->t_error) + double(b->t_error);
+        if (!(a->t == b->t) && !within) fail("closest hit: same primitive, t differs beyond the t_error");
         return;
     }
     if (std::isfinite(a->t_error) && std::isfinite(b->t_error)) {
